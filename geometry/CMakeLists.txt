@@ -1,0 +1,3 @@
+add_project_library(geometry
+  SOURCES
+    concave_arc_nose.cc)

@@ -1,0 +1,5 @@
+add_project_library(solver
+  SOURCES
+    atomic_file.cc
+  DEPENDS
+    geometry)
