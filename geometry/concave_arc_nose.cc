@@ -18,7 +18,7 @@ namespace penetrator::geometry
     if (!(shell_radius > 0.0) || !std::isfinite(shell_radius))
       {
         std::ostringstream message;
-        message << "Penetrator/Shell radius = " << shell_radius << " m is outside the allowed range (0, inf)";
+        message << "Penetrator/Shell radius = " << shell_radius << " m is outside the allowed range (0, inf) m";
         throw std::invalid_argument(message.str());
       }
     if (!(caliber_radius_head >= 0.5) || !std::isfinite(caliber_radius_head))

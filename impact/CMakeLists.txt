@@ -1,0 +1,19 @@
+add_project_library(impact
+  SOURCES
+    adaptive_quadrature.cc
+    bracketed_root.cc
+    closed_form_model.cc
+    closed_form_outputs.cc
+    closed_form_study.cc
+    command_line.cc
+    cubic_polynomial.cc
+    depth_curve_plot.cc
+    parameter_file.cc
+    parameter_range_check.cc
+    run_parameters.cc
+    sin_cos_power_integral.cc
+  DEPENDS
+    geometry materials solver)
+
+add_project_executable(penetrator SOURCES penetrator.cc DEPENDS impact)
+set_target_properties(penetrator PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,136 @@
+#pragma once
+
+#include "geometry/concave_arc_nose.h"
+#include "impact/cubic_polynomial.h"
+
+#include <vector>
+
+namespace penetrator::impact
+{
+  /** Soil properties the closed-form model uses (SI units, angles in rad). */
+  struct ClosedFormSoil
+  {
+    double unit_weight;              ///< gamma = rho g, N/m^3
+    double cohesion;                 ///< c, Pa
+    double friction_angle;           ///< phi, rad, in (0, pi/2)
+    double interface_friction_angle; ///< delta, rad, in [0, pi/2)
+  };
+
+  /** The three stages of CLOSED_FORM.md section 3, by tip depth D. */
+  enum class PenetrationStage
+  {
+    nose_partly_buried = 1, ///< D < l
+    shell_partly_buried = 2, ///< l <= D < l + L
+    fully_buried = 3         ///< D >= l + L
+  };
+
+  /** One row of the depth-versus-impact curve. */
+  struct ImpactRecord
+  {
+    unsigned int blow;
+    double depth;     ///< D_N, m
+    double increment; ///< D_N - D_{N-1}, m (0 for blow 0)
+    PenetrationStage stage;
+  };
+
+  /**
+   * The closed-form soil-failure model of CLOSED_FORM.md, implemented as
+   * specified there: static resistance F(D) = F_n(D) + F_s(D), the energy
+   * function G(D) = Integral_0^D (F - M g_w), and the impact sequence
+   * D_N = G^{-1}(G(D_0) + N W).
+   *
+   * F_n is evaluated in closed form at every depth (a sum of integrals of
+   * powers of sin and cos over [beta_c(D), pi/2]); G is a cubic polynomial
+   * per stage for D >= l and an adaptive quadrature of F in stage 1.
+   */
+  class ClosedFormPenetrationModel
+  {
+  public:
+    /**
+     * @param shell_length L, m, > 0.
+     * @param moving_mass M, kg, > 0.
+     * @param weight_acceleration g_w, m/s^2: g when the penetrator's weight
+     *        is included, 0 when it is not.
+     */
+    ClosedFormPenetrationModel(const geometry::ConcaveArcNose &nose, double shell_length, double moving_mass,
+                               double weight_acceleration, const ClosedFormSoil &soil);
+
+    const geometry::ConcaveArcNose &nose() const { return nose_; }
+    double shell_length() const { return shell_length_; }
+
+    double passive_coefficient() const { return passive_coefficient_; }
+    double bearing_factor_nq() const { return nq_; }
+    double bearing_factor_nc() const { return nc_; }
+
+    /** sigma_v(h) = q Nq + c Nc, Pa: stress carried by the compacted region I. */
+    double bearing_stress(double overburden_depth) const;
+
+    /** sigma_h(h) = q Kp + 2 c sqrt(Kp), Pa: Rankine passive stress. */
+    double passive_stress(double overburden_depth) const;
+
+    /** p(beta, h) = sigma_v cos^2 beta + sigma_h sin^2 beta, Pa. */
+    double nose_face_pressure(double beta, double overburden_depth) const;
+
+    /** F_n(D), N: axial resistance of the nose at tip depth D >= 0. */
+    double nose_resistance(double depth) const;
+
+    /** F_s(D), N: shell friction at tip depth D >= 0. */
+    double shell_resistance(double depth) const;
+
+    /** F(D) = F_n(D) + F_s(D), N. */
+    double resistance(double depth) const;
+
+    PenetrationStage stage(double depth) const;
+
+    /** G(D) = Integral_0^D (F(x) - M g_w) dx, J. */
+    double energy_function(double depth) const;
+
+    /** D_s >= 0 with F(D_s) = M g_w, m (0 when g_w = 0). */
+    double static_sinkage() const { return static_sinkage_; }
+
+    /** D_0 = max(initial embedment, D_s), m. */
+    double initial_depth(double initial_embedment) const;
+
+    /**
+     * G^{-1}(energy) on the increasing branch D >= D_s, for
+     * energy >= G(D_s): a root of the stage's polynomial in stages 2-3
+     * (to 1e-12 relative), a bracketed root of the quadrature in stage 1.
+     */
+    double depth_at_energy(double energy) const;
+
+    /** Blows 0..number_of_impacts of impact_energy W each, from D_0. */
+    std::vector<ImpactRecord> impact_sequence(double initial_depth, double impact_energy,
+                                              unsigned int number_of_impacts) const;
+
+    /** N(D) = (G(D) - G(D_0)) / W, impacts to reach the tip depth D (0 if D <= D_0). */
+    double impacts_to_reach(double target_depth, double initial_depth, double impact_energy) const;
+
+  private:
+    struct LinearInDepth
+    {
+      double slope;     ///< N/m
+      double intercept; ///< N
+    };
+
+    // F_n(D) = slope D + intercept with the integrals taken over
+    // [beta_c, pi/2]; beta_c = beta_c(D) in stage 1, beta0 beyond.
+    LinearInDepth nose_resistance_coefficients(double beta_c) const;
+
+    // G(D) for D <= l by adaptive quadrature of F - M g_w.
+    double stage_one_energy(double depth) const;
+
+    geometry::ConcaveArcNose nose_;
+    double shell_length_;
+    double weight_;
+    ClosedFormSoil soil_;
+    double friction_coefficient_;
+    double passive_coefficient_;
+    double nq_;
+    double nc_;
+
+    double energy_scale_; ///< F(l) l, J: sets the absolute quadrature tolerance
+    double static_sinkage_;
+    CubicPolynomial stage_two_energy_;
+    CubicPolynomial stage_three_energy_;
+  };
+} // namespace penetrator::impact

@@ -1,0 +1,17 @@
+#pragma once
+
+#include <string>
+
+namespace penetrator::impact
+{
+  /**
+   * Plots depth versus impacts from closed_form.csv in output_directory with
+   * gnuplot into depth_vs_impact.<format> (png or svg), and leaves the gnuplot
+   * script depth_vs_impact.gp beside it so the plot can be restyled.
+   *
+   * Returns a one-line description of what was done, including why the plot
+   * was skipped when gnuplot is not installed. Throws std::runtime_error when
+   * gnuplot is present but fails.
+   */
+  std::string plot_depth_curve(const std::string &output_directory, const std::string &format);
+} // namespace penetrator::impact

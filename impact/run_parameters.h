@@ -1,0 +1,87 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace dealii
+{
+  class ParameterHandler;
+}
+
+namespace penetrator::impact
+{
+  /** The penetrator body (subsection Penetrator). SI units. */
+  struct PenetratorParameters
+  {
+    double shell_radius;        ///< R, m
+    double caliber_radius_head; ///< psi
+    double total_length;        ///< l + L, m
+    double mass;                ///< M, kg
+  };
+
+  /** The regolith (subsection Soil). SI units, angles in rad. */
+  struct SoilParameters
+  {
+    double density;                  ///< rho, kg/m^3
+    double cohesion;                 ///< c, Pa
+    double friction_angle;           ///< phi, rad
+    double interface_friction_angle; ///< delta, rad
+    double youngs_modulus;           ///< E, Pa
+    double poissons_ratio;           ///< nu
+    double dilatancy_angle;          ///< rad
+    std::optional<double> tension_cutoff; ///< Pa; empty: at the apex c cot(phi)
+  };
+
+  /** The hammer blows (subsection Impacts). */
+  struct ImpactParameters
+  {
+    double impact_energy;          ///< W, J
+    unsigned int number_of_impacts;
+    double initial_embedment;      ///< m
+    bool include_weight;
+    double target_depth;           ///< m
+  };
+
+  /** Subsection Closed-form model. */
+  struct ClosedFormParameters
+  {
+    double resistance_curve_depth;         ///< m
+    unsigned int resistance_curve_points;
+  };
+
+  /** Subsection Output. */
+  struct OutputParameters
+  {
+    std::string directory;
+    std::string plot_format; ///< "png", "svg" or "none"
+  };
+
+  /** Subsection Parameter sweep: one scalar entry over a list of values. */
+  struct SweepParameters
+  {
+    std::string entry; ///< "Subsection/Entry"; empty: no sweep
+    std::vector<std::string> values;
+  };
+
+  struct RunParameters
+  {
+    PenetratorParameters penetrator;
+    SoilParameters soil;
+    double gravity; ///< m/s^2
+    ImpactParameters impacts;
+    ClosedFormParameters closed_form;
+    OutputParameters output;
+    SweepParameters sweep;
+  };
+
+  /** Declares every entry a run reads, each documented with unit and range. */
+  void declare_run_parameters(dealii::ParameterHandler &prm);
+
+  /**
+   * Reads and checks the entries. Throws std::invalid_argument with a
+   * one-line message naming the entry, its value and the allowed range for
+   * the first entry that is out of range.
+   */
+  RunParameters parse_run_parameters(dealii::ParameterHandler &prm);
+} // namespace penetrator::impact

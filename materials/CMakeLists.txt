@@ -1,0 +1,3 @@
+add_project_library(materials
+  SOURCES
+    soil_mechanics_coefficients.cc)
