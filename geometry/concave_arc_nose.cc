@@ -12,13 +12,14 @@ namespace penetrator::geometry
   }
 
   ConcaveArcNose::ConcaveArcNose(const double shell_radius, const double caliber_radius_head)
-    : shell_radius_(shell_radius)
-    , caliber_radius_head_(caliber_radius_head)
+      : shell_radius_(shell_radius)
+      , caliber_radius_head_(caliber_radius_head)
   {
     if (!(shell_radius > 0.0) || !std::isfinite(shell_radius))
       {
         std::ostringstream message;
-        message << "Penetrator/Shell radius = " << shell_radius << " m is outside the allowed range (0, inf) m";
+        message << "Penetrator/Shell radius = " << shell_radius
+                << " m is outside the allowed range (0, inf) m";
         throw std::invalid_argument(message.str());
       }
     if (!(caliber_radius_head >= 0.5) || !std::isfinite(caliber_radius_head))

@@ -24,14 +24,15 @@ namespace penetrator::impact
                                                          const double shell_length, const double moving_mass,
                                                          const double weight_acceleration,
                                                          const ClosedFormSoil &soil)
-    : nose_(nose)
-    , shell_length_(shell_length)
-    , weight_(moving_mass * weight_acceleration)
-    , soil_(soil)
-    , friction_coefficient_(std::tan(soil.interface_friction_angle))
-    , passive_coefficient_(materials::rankine_passive_coefficient(soil.friction_angle))
-    , nq_(materials::bearing_capacity_factor_nq(soil.friction_angle))
-    , nc_(materials::bearing_capacity_factor_nc(soil.friction_angle))
+      : nose_(nose)
+      , shell_length_(shell_length)
+      , weight_(moving_mass * weight_acceleration)
+      , soil_(soil)
+      , friction_coefficient_(std::tan(soil.interface_friction_angle))
+      , passive_coefficient_(materials::rankine_passive_coefficient(soil.friction_angle))
+      , nq_(materials::bearing_capacity_factor_nq(soil.friction_angle))
+      , nc_(materials::bearing_capacity_factor_nc(soil.friction_angle))
+      , buried_nose_(buried_nose_resistance())
   {
     const double l = nose_.length();
     const double L = shell_length_;
@@ -49,8 +50,7 @@ namespace penetrator::impact
                                               upper, root_relative_tolerance);
       }
 
-    // For D >= l the whole nose is buried and F_n is linear in D.
-    const double nose_slope = nose_resistance_coefficients(nose_.shoulder_angle()).slope;
+    const double nose_slope = buried_nose_.slope;
     const double two_pi_r_mu = 2.0 * M_PI * nose_.shell_radius() * friction_coefficient_;
     const double sqrt_kp = std::sqrt(passive_coefficient_);
 
@@ -63,8 +63,8 @@ namespace penetrator::impact
     // Stage 3, t = D - l - L: shell buried over its whole length L.
     stage_three_energy_.origin = l + L;
     stage_three_energy_.coefficients = {
-      {stage_two_energy_.value(l + L), resistance(l + L) - weight_,
-       0.5 * (nose_slope + two_pi_r_mu * soil_.unit_weight * passive_coefficient_ * L), 0.0}};
+        {stage_two_energy_.value(l + L), resistance(l + L) - weight_,
+         0.5 * (nose_slope + two_pi_r_mu * soil_.unit_weight * passive_coefficient_ * L), 0.0}};
   }
 
   double ClosedFormPenetrationModel::bearing_stress(const double overburden_depth) const
@@ -78,22 +78,23 @@ namespace penetrator::impact
            2.0 * soil_.cohesion * std::sqrt(passive_coefficient_);
   }
 
-  double ClosedFormPenetrationModel::nose_face_pressure(const double beta, const double overburden_depth) const
+  double ClosedFormPenetrationModel::nose_face_pressure(const double beta,
+                                                        const double overburden_depth) const
   {
     const double c = std::cos(beta);
     const double s = std::sin(beta);
     return bearing_stress(overburden_depth) * c * c + passive_stress(overburden_depth) * s * s;
   }
 
-  ClosedFormPenetrationModel::LinearInDepth
-  ClosedFormPenetrationModel::nose_resistance_coefficients(const double beta_c) const
+  ClosedFormPenetrationModel::LinearInDepth ClosedFormPenetrationModel::buried_nose_resistance() const
   {
     const double S = nose_.camber_radius();
     const double mu = friction_coefficient_;
-    const auto J = [beta_c](const unsigned int m, const unsigned int n) {
-      return sin_cos_power_integral(m, n, beta_c, half_pi);
+    const double beta0 = nose_.shoulder_angle();
+    const auto J = [beta0](const unsigned int m, const unsigned int n) {
+      return sin_cos_power_integral(m, n, beta0, half_pi);
     };
-    // Integrals over [beta_c, pi/2] of cos^2 w, sin^2 w, cos^3 w and
+    // Integrals over [beta0, pi/2] of cos^2 w, sin^2 w, cos^3 w and
     // cos sin^2 w, with w = (1 - sin)(cos + mu sin) expanded into monomials.
     const double cos2_w = J(0, 3) + mu * J(1, 2) - J(1, 3) - mu * J(2, 2);
     const double sin2_w = J(2, 1) + mu * J(3, 0) - J(3, 1) - mu * J(4, 0);
@@ -114,9 +115,20 @@ namespace penetrator::impact
   {
     if (depth <= 0.0)
       return 0.0;
-    const auto [slope, intercept] =
-      nose_resistance_coefficients(std::acos(std::min(depth, nose_.length()) / nose_.camber_radius()));
-    return slope * depth + intercept;
+    if (depth >= nose_.length())
+      return buried_nose_.slope * depth + buried_nose_.intercept;
+
+    // Stage 1: the buried arc [beta_c, pi/2] shrinks towards the tip, where
+    // the closed-form moments would be differences of nearly equal numbers;
+    // a Gauss rule on the smooth integrand p w keeps full precision.
+    const double S = nose_.camber_radius();
+    const double mu = friction_coefficient_;
+    const auto p_times_w = [&](const double beta) {
+      const double s = std::sin(beta);
+      const double c = std::cos(beta);
+      return nose_face_pressure(beta, depth - S * c) * (1.0 - s) * (c + mu * s);
+    };
+    return 2.0 * M_PI * S * S * integrate_gauss_legendre(p_times_w, std::acos(depth / S), half_pi);
   }
 
   double ClosedFormPenetrationModel::shell_resistance(const double depth) const
@@ -126,7 +138,8 @@ namespace penetrator::impact
     const double h2 = std::max(0.0, depth - l);
     const double kp = passive_coefficient_;
     return 2.0 * M_PI * nose_.shell_radius() * friction_coefficient_ *
-           (0.5 * soil_.unit_weight * kp * (h2 * h2 - h1 * h1) + 2.0 * soil_.cohesion * std::sqrt(kp) * (h2 - h1));
+           (0.5 * soil_.unit_weight * kp * (h2 * h2 - h1 * h1) +
+            2.0 * soil_.cohesion * std::sqrt(kp) * (h2 - h1));
   }
 
   double ClosedFormPenetrationModel::resistance(const double depth) const
@@ -153,12 +166,12 @@ namespace penetrator::impact
   {
     switch (stage(depth))
       {
-        case PenetrationStage::nose_partly_buried:
-          return stage_one_energy(std::max(depth, 0.0));
-        case PenetrationStage::shell_partly_buried:
-          return stage_two_energy_.value(depth);
-        case PenetrationStage::fully_buried:
-          return stage_three_energy_.value(depth);
+      case PenetrationStage::nose_partly_buried:
+        return stage_one_energy(std::max(depth, 0.0));
+      case PenetrationStage::shell_partly_buried:
+        return stage_two_energy_.value(depth);
+      case PenetrationStage::fully_buried:
+        return stage_three_energy_.value(depth);
       }
     return 0.0;
   }
@@ -179,7 +192,8 @@ namespace penetrator::impact
                                  root_relative_tolerance);
 
     if (D_s < end_of_stage_two && energy <= stage_two_energy_.value(end_of_stage_two))
-      return stage_two_energy_.solve_increasing(energy, std::max(D_s, l), end_of_stage_two, root_relative_tolerance);
+      return stage_two_energy_.solve_increasing(energy, std::max(D_s, l), end_of_stage_two,
+                                                root_relative_tolerance);
 
     const double lower = std::max(D_s, end_of_stage_two);
     double upper = lower + std::max(l, shell_length_);
@@ -188,9 +202,9 @@ namespace penetrator::impact
     return stage_three_energy_.solve_increasing(energy, lower, upper, root_relative_tolerance);
   }
 
-  std::vector<ImpactRecord> ClosedFormPenetrationModel::impact_sequence(const double initial_depth,
-                                                                        const double impact_energy,
-                                                                        const unsigned int number_of_impacts) const
+  std::vector<ImpactRecord>
+  ClosedFormPenetrationModel::impact_sequence(const double initial_depth, const double impact_energy,
+                                              const unsigned int number_of_impacts) const
   {
     std::vector<ImpactRecord> records;
     records.reserve(number_of_impacts + 1);

@@ -19,7 +19,7 @@ namespace penetrator::impact
   /** The three stages of CLOSED_FORM.md section 3, by tip depth D. */
   enum class PenetrationStage
   {
-    nose_partly_buried = 1, ///< D < l
+    nose_partly_buried = 1,  ///< D < l
     shell_partly_buried = 2, ///< l <= D < l + L
     fully_buried = 3         ///< D >= l + L
   };
@@ -39,9 +39,10 @@ namespace penetrator::impact
    * function G(D) = Integral_0^D (F - M g_w), and the impact sequence
    * D_N = G^{-1}(G(D_0) + N W).
    *
-   * F_n is evaluated in closed form at every depth (a sum of integrals of
-   * powers of sin and cos over [beta_c(D), pi/2]); G is a cubic polynomial
-   * per stage for D >= l and an adaptive quadrature of F in stage 1.
+   * For D >= l, F_n is linear in D with coefficients in closed form (sums of
+   * integrals of powers of sin and cos over [beta0, pi/2]) and G is a cubic
+   * polynomial per stage; in stage 1, F_n is a Gauss quadrature over the
+   * buried arc and G an adaptive quadrature of F.
    */
   class ClosedFormPenetrationModel
   {
@@ -112,9 +113,9 @@ namespace penetrator::impact
       double intercept; ///< N
     };
 
-    // F_n(D) = slope D + intercept with the integrals taken over
-    // [beta_c, pi/2]; beta_c = beta_c(D) in stage 1, beta0 beyond.
-    LinearInDepth nose_resistance_coefficients(double beta_c) const;
+    // F_n(D) = slope D + intercept for D >= l, from closed-form integrals
+    // of powers of sin and cos over [beta0, pi/2].
+    LinearInDepth buried_nose_resistance() const;
 
     // G(D) for D <= l by adaptive quadrature of F - M g_w.
     double stage_one_energy(double depth) const;
@@ -127,6 +128,7 @@ namespace penetrator::impact
     double passive_coefficient_;
     double nq_;
     double nc_;
+    LinearInDepth buried_nose_;
 
     double energy_scale_; ///< F(l) l, J: sets the absolute quadrature tolerance
     double static_sinkage_;

@@ -33,14 +33,15 @@ namespace penetrator::impact
     });
   }
 
-  void write_sweep_csv(const std::string &path, const std::string &parameter, const std::vector<SweepResult> &rows)
+  void write_sweep_csv(const std::string &path, const std::string &parameter,
+                       const std::vector<SweepResult> &rows)
   {
     solver::write_file_atomically(path, [&](std::ostream &out) {
       out.precision(12);
       out << "parameter,value,depth_after_impacts_m,impacts_to_target_depth\n";
       for (const auto &row : rows)
-        out << '"' << parameter << "\"," << row.value << ',' << row.final_depth << ',' << row.impacts_to_target
-            << '\n';
+        out << '"' << parameter << "\"," << row.value << ',' << row.final_depth << ','
+            << row.impacts_to_target << '\n';
     });
   }
 } // namespace penetrator::impact

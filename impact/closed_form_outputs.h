@@ -14,8 +14,8 @@ namespace penetrator::impact
    * resistance.csv: depth_m,nose_resistance_N,shell_resistance_N,total_resistance_N
    * at number_of_points equally spaced depths in [0, maximum_depth].
    */
-  void write_resistance_csv(const std::string &path, const ClosedFormPenetrationModel &model, double maximum_depth,
-                            unsigned int number_of_points);
+  void write_resistance_csv(const std::string &path, const ClosedFormPenetrationModel &model,
+                            double maximum_depth, unsigned int number_of_points);
 
   /** One value of a parameter sweep and what the closed-form model gives for it. */
   struct SweepResult
@@ -26,5 +26,6 @@ namespace penetrator::impact
   };
 
   /** sweep.csv: parameter,value,depth_after_impacts_m,impacts_to_target_depth. */
-  void write_sweep_csv(const std::string &path, const std::string &parameter, const std::vector<SweepResult> &rows);
+  void write_sweep_csv(const std::string &path, const std::string &parameter,
+                       const std::vector<SweepResult> &rows);
 } // namespace penetrator::impact

@@ -3,9 +3,8 @@
 #include "impact/closed_form_outputs.h"
 #include "impact/depth_curve_plot.h"
 
-#include <deal.II/base/parameter_handler.h>
-
 #include <cmath>
+#include <deal.II/base/parameter_handler.h>
 #include <filesystem>
 #include <stdexcept>
 
@@ -73,7 +72,8 @@ namespace penetrator::impact
     }
 
     // Every sweep configuration, parsed and checked before any output.
-    std::vector<RunParameters> sweep_configurations(dealii::ParameterHandler &prm, const SweepParameters &sweep)
+    std::vector<RunParameters> sweep_configurations(dealii::ParameterHandler &prm,
+                                                    const SweepParameters &sweep)
     {
       std::vector<RunParameters> configurations;
       if (sweep.entry.empty())
@@ -102,57 +102,65 @@ namespace penetrator::impact
     const auto &penetrator = parameters.penetrator;
     const auto &soil = parameters.soil;
     const geometry::ConcaveArcNose nose(penetrator.shell_radius, penetrator.caliber_radius_head);
-    const ClosedFormSoil closed_form_soil{soil.density * parameters.gravity, soil.cohesion, soil.friction_angle,
-                                          soil.interface_friction_angle};
+    const ClosedFormSoil closed_form_soil{soil.density * parameters.gravity, soil.cohesion,
+                                          soil.friction_angle, soil.interface_friction_angle};
     return ClosedFormPenetrationModel(nose, penetrator.total_length - nose.length(), penetrator.mass,
                                       parameters.impacts.include_weight ? parameters.gravity : 0.0,
                                       closed_form_soil);
   }
 
-  void run_closed_form_study(dealii::ParameterHandler &prm, const RunParameters &parameters, std::ostream &log)
+  ClosedFormStudy::ClosedFormStudy(dealii::ParameterHandler &prm, const RunParameters &parameters)
+      : parameters_(parameters)
+      , sweep_(sweep_configurations(prm, parameters.sweep))
   {
-    const std::vector<RunParameters> sweep = sweep_configurations(prm, parameters.sweep);
+  }
 
-    const std::filesystem::path directory(parameters.output.directory);
-    const ClosedFormPenetrationModel model = make_closed_form_model(parameters);
-    const ClosedFormResult result = evaluate(model, parameters);
+  void ClosedFormStudy::write(std::ostream &log) const
+  {
+    const std::filesystem::path directory(parameters_.output.directory);
+    const ClosedFormPenetrationModel model = make_closed_form_model(parameters_);
+    const ClosedFormResult result = evaluate(model, parameters_);
     const auto &nose = model.nose();
-    const auto &impacts = parameters.impacts;
+    const auto &impacts = parameters_.impacts;
 
     log << "Closed-form soil-failure model (CLOSED_FORM.md)\n"
         << "  nose length l = R sqrt(4 psi - 1)  = " << nose.length() * 1e3 << " mm\n"
         << "  shell length L = total length - l   = " << model.shell_length() * 1e3 << " mm\n"
         << "  Kp = " << model.passive_coefficient() << ", Nq = " << model.bearing_factor_nq()
-        << ", Nc = " << model.bearing_factor_nc() << " (friction angle " << parameters.soil.friction_angle * 180 / M_PI
-        << " deg)\n"
+        << ", Nc = " << model.bearing_factor_nc() << " (friction angle "
+        << parameters_.soil.friction_angle * 180 / M_PI << " deg)\n"
         << "  static sinkage D_s                  = " << model.static_sinkage() * 1e3 << " mm\n"
         << "  initial depth D_0                   = " << result.records.front().depth * 1e3 << " mm\n"
         << "  depth after " << impacts.number_of_impacts << " impacts of " << impacts.impact_energy
         << " J  = " << result.records.back().depth * 1e3 << " mm (stage "
         << static_cast<int>(result.records.back().stage) << ")\n"
-        << "  impacts to reach the target depth " << impacts.target_depth << " m = " << result.impacts_to_target
-        << " (" << std::ceil(result.impacts_to_target) << " whole impacts)\n";
+        << "  impacts to reach the target depth " << impacts.target_depth
+        << " m = " << result.impacts_to_target << " (" << std::ceil(result.impacts_to_target)
+        << " whole impacts)\n";
 
     write_impact_sequence_csv((directory / "closed_form.csv").string(), result.records);
-    write_resistance_csv((directory / "resistance.csv").string(), model, parameters.closed_form.resistance_curve_depth,
-                         parameters.closed_form.resistance_curve_points);
-    log << "  wrote " << (directory / "closed_form.csv").string() << ", " << (directory / "resistance.csv").string()
-        << "\n";
-    log << "  " << plot_depth_curve(directory.string(), parameters.output.plot_format) << "\n";
+    write_resistance_csv((directory / "resistance.csv").string(), model,
+                         parameters_.closed_form.resistance_curve_depth,
+                         parameters_.closed_form.resistance_curve_points);
+    log << "  wrote " << (directory / "closed_form.csv").string() << ", "
+        << (directory / "resistance.csv").string() << "\n";
+    log << "  " << plot_depth_curve(directory.string(), parameters_.output.plot_format) << "\n";
 
-    if (!sweep.empty())
+    if (!sweep_.empty())
       {
         std::vector<SweepResult> rows;
-        log << "Parameter sweep over " << parameters.sweep.entry << "\n";
-        for (std::size_t i = 0; i < sweep.size(); ++i)
+        log << "Parameter sweep over " << parameters_.sweep.entry << "\n";
+        for (std::size_t i = 0; i < sweep_.size(); ++i)
           {
-            const ClosedFormResult swept = evaluate(make_closed_form_model(sweep[i]), sweep[i]);
-            rows.push_back({parameters.sweep.values[i], swept.records.back().depth, swept.impacts_to_target});
-            log << "  " << parameters.sweep.values[i] << ": depth after " << sweep[i].impacts.number_of_impacts
-                << " impacts = " << rows.back().final_depth * 1e3 << " mm, impacts to " << sweep[i].impacts.target_depth
+            const ClosedFormResult swept = evaluate(make_closed_form_model(sweep_[i]), sweep_[i]);
+            rows.push_back(
+                {parameters_.sweep.values[i], swept.records.back().depth, swept.impacts_to_target});
+            log << "  " << parameters_.sweep.values[i] << ": depth after "
+                << sweep_[i].impacts.number_of_impacts << " impacts = " << rows.back().final_depth * 1e3
+                << " mm, impacts to " << sweep_[i].impacts.target_depth
                 << " m = " << rows.back().impacts_to_target << "\n";
           }
-        write_sweep_csv((directory / "sweep.csv").string(), parameters.sweep.entry, rows);
+        write_sweep_csv((directory / "sweep.csv").string(), parameters_.sweep.entry, rows);
         log << "  wrote " << (directory / "sweep.csv").string() << "\n";
       }
   }

@@ -29,7 +29,7 @@ namespace penetrator::impact
           throw CommandLineError("unknown option '" + argument + "'");
         else if (!options.parameter_file.empty())
           throw CommandLineError("more than one parameter file given ('" + options.parameter_file + "', '" +
-                                      argument + "')");
+                                 argument + "')");
         else
           options.parameter_file = argument;
       }

@@ -36,7 +36,8 @@ namespace penetrator::impact
           next = 0.5 * (lower + upper);
         const double step = next - x;
         x = next;
-        if (std::abs(step) <= relative_tolerance * std::abs(x) || upper - lower <= relative_tolerance * std::abs(x))
+        if (std::abs(step) <= relative_tolerance * std::abs(x) ||
+            upper - lower <= relative_tolerance * std::abs(x))
           return x;
       }
     return x;

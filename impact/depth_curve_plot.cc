@@ -31,7 +31,8 @@ namespace penetrator::impact
     if (format == "none")
       return "plot: not requested (Output/Plot format = none)";
     if (!gnuplot_available())
-      return "plot: skipped, gnuplot is not installed (Debian package gnuplot-nox; scripts/setup.sh installs it)";
+      return "plot: skipped, gnuplot is not installed (Debian package gnuplot-nox; scripts/setup.sh installs "
+             "it)";
 
     const std::string image = "depth_vs_impact." + format;
     const std::string partial_image = image + ".partial";

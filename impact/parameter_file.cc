@@ -1,11 +1,11 @@
 #include "impact/parameter_file.h"
 
-#include <deal.II/base/exceptions.h>
-#include <deal.II/base/parameter_handler.h>
-
 #include <cctype>
 #include <cerrno>
 #include <cstring>
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/parameter_handler.h>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -43,9 +43,15 @@ namespace penetrator::impact
     std::ifstream file(path);
     if (!file)
       throw std::invalid_argument("cannot read the parameter file '" + path + "': " + std::strerror(errno));
+    // A directory opens like a file but has no content to read.
+    if (std::filesystem::is_directory(path))
+      throw std::invalid_argument("cannot read the parameter file '" + path + "': it is a directory");
+    std::ostringstream content;
+    content << file.rdbuf();
     try
       {
-        prm.parse_input(file, path);
+        std::istringstream input(content.str());
+        prm.parse_input(input, path);
       }
     catch (const dealii::ExceptionBase &error)
       {

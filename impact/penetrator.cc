@@ -10,7 +10,6 @@
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
-
 #include <filesystem>
 #include <iostream>
 #include <system_error>
@@ -36,8 +35,9 @@ namespace
     if (options.print_parameters)
       {
         if (is_root)
-          prm.print_parameters(std::cout, dealii::ParameterHandler::OutputStyle(dealii::ParameterHandler::PRM |
-                                                                                dealii::ParameterHandler::KeepDeclarationOrder));
+          prm.print_parameters(
+              std::cout, dealii::ParameterHandler::OutputStyle(
+                             dealii::ParameterHandler::PRM | dealii::ParameterHandler::KeepDeclarationOrder));
         return;
       }
 
@@ -49,6 +49,7 @@ namespace
         prm.leave_subsection();
       }
     const impact::RunParameters parameters = impact::parse_run_parameters(prm);
+    const impact::ClosedFormStudy closed_form_study(prm, parameters);
 
     // The closed-form model is serial and cheap: rank 0 runs it and writes.
     if (!is_root)
@@ -58,13 +59,14 @@ namespace
     impact::TeeStream log(std::cout);
     log << "penetrator: parameter file " << options.parameter_file << ", output directory "
         << parameters.output.directory << "\n";
-    impact::run_closed_form_study(prm, parameters, log);
+    closed_form_study.write(log);
 
     const std::filesystem::path directory(parameters.output.directory);
     solver::write_file_atomically((directory / "run.log").string(), [&](std::ostream &out) {
       out << "# Parameters used by this run\n";
-      prm.print_parameters(out, dealii::ParameterHandler::OutputStyle(dealii::ParameterHandler::ShortPRM |
-                                                                     dealii::ParameterHandler::KeepDeclarationOrder));
+      prm.print_parameters(
+          out, dealii::ParameterHandler::OutputStyle(dealii::ParameterHandler::ShortPRM |
+                                                     dealii::ParameterHandler::KeepDeclarationOrder));
       out << "\n# Results\n" << log.copy();
     });
     std::cout << "  wrote " << (directory / "run.log").string() << std::endl;

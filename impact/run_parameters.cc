@@ -3,9 +3,8 @@
 #include "geometry/concave_arc_nose.h"
 #include "impact/parameter_range_check.h"
 
-#include <deal.II/base/parameter_handler.h>
-
 #include <cmath>
+#include <deal.II/base/parameter_handler.h>
 #include <sstream>
 #include <stdexcept>
 
@@ -22,10 +21,29 @@ namespace penetrator::impact
 
     constexpr double degree = M_PI / 180.0;
 
+    // Enters a subsection for the lifetime of the object, so that an entry
+    // refused while parsing does not leave the handler inside it.
+    class SubsectionScope
+    {
+    public:
+      SubsectionScope(dealii::ParameterHandler &prm, const std::string &subsection)
+          : prm_(prm)
+      {
+        prm_.enter_subsection(subsection);
+      }
+      ~SubsectionScope() { prm_.leave_subsection(); }
+      SubsectionScope(const SubsectionScope &) = delete;
+      SubsectionScope &operator=(const SubsectionScope &) = delete;
+
+    private:
+      dealii::ParameterHandler &prm_;
+    };
+
     // Reads a real entry of the current subsection, checks it and converts it
     // to SI (angles from degrees to radians).
-    double get_checked(const dealii::ParameterHandler &prm, const std::string &subsection, const std::string &entry,
-                       const std::string &unit, const AllowedRange &range, const double to_si = 1.0)
+    double get_checked(const dealii::ParameterHandler &prm, const std::string &subsection,
+                       const std::string &entry, const std::string &unit, const AllowedRange &range,
+                       const double to_si = 1.0)
     {
       const double value = prm.get_double(entry);
       check_parameter_range(subsection + "/" + entry, value, unit, range);
@@ -52,60 +70,69 @@ namespace penetrator::impact
     void declare_soil(dealii::ParameterHandler &prm)
     {
       prm.enter_subsection("Soil");
-      prm.declare_entry("Density", "1800", Double(), "Bulk density rho of the regolith. Unit: kg/m^3. Range: (0, inf).");
+      prm.declare_entry("Density", "1800", Double(),
+                        "Bulk density rho of the regolith. Unit: kg/m^3. Range: (0, inf).");
       prm.declare_entry("Cohesion", "8000", Double(), "Mohr-Coulomb cohesion c. Unit: Pa. Range: [0, inf).");
       prm.declare_entry("Friction angle", "45", Double(),
                         "Mohr-Coulomb internal friction angle phi. Unit: deg. Range: (0, 90).");
-      prm.declare_entry("Interface friction angle", "30", Double(),
-                        "Soil-penetrator interface friction angle delta; the friction coefficient is tan(delta). "
-                        "Unit: deg. Range: [0, 90).");
+      prm.declare_entry(
+          "Interface friction angle", "30", Double(),
+          "Soil-penetrator interface friction angle delta; the friction coefficient is tan(delta). "
+          "Unit: deg. Range: [0, 90).");
       prm.declare_entry("Young's modulus", "20e6", Double(),
                         "Young's modulus E of the elastic soil skeleton (finite-element model). Unit: Pa. "
                         "Range: (0, inf).");
       prm.declare_entry("Poisson's ratio", "0.3", Double(),
                         "Poisson's ratio nu (finite-element model). Unit: dimensionless. Range: (-1, 0.5).");
-      prm.declare_entry("Dilatancy angle", "15", Double(),
-                        "Dilatancy angle of the non-associated plastic flow (finite-element model). Unit: deg. "
-                        "Range: [0, friction angle].");
-      prm.declare_entry("Tension cut-off", "apex", Anything(),
-                        "Tensile strength at which the tension cut-off acts (finite-element model): 'apex' for "
-                        "the apex of the Mohr-Coulomb cone, c cot(phi), or a number. Unit: Pa. "
-                        "Range: [0, c cot(phi)].");
+      prm.declare_entry(
+          "Dilatancy angle", "15", Double(),
+          "Dilatancy angle of the non-associated plastic flow (finite-element model). Unit: deg. "
+          "Range: [0, friction angle].");
+      prm.declare_entry(
+          "Tension cut-off", "apex", Anything(),
+          "Tensile strength at which the tension cut-off acts (finite-element model): 'apex' for "
+          "the apex of the Mohr-Coulomb cone, c cot(phi), or a number. Unit: Pa. "
+          "Range: [0, c cot(phi)].");
       prm.leave_subsection();
     }
 
     void declare_environment(dealii::ParameterHandler &prm)
     {
       prm.enter_subsection("Environment");
-      prm.declare_entry("Gravity", "9.81", Double(),
-                        "Gravitational acceleration g: 9.81 in the laboratory, 1.62 on the Moon. It sets the "
-                        "unit weight rho g of the soil and the penetrator's weight. Unit: m/s^2. Range: [0, inf).");
+      prm.declare_entry(
+          "Gravity", "9.81", Double(),
+          "Gravitational acceleration g: 9.81 in the laboratory, 1.62 on the Moon. It sets the "
+          "unit weight rho g of the soil and the penetrator's weight. Unit: m/s^2. Range: [0, inf).");
       prm.leave_subsection();
     }
 
     void declare_impacts(dealii::ParameterHandler &prm)
     {
       prm.enter_subsection("Impacts");
-      prm.declare_entry("Impact energy", "1", Double(),
-                        "Kinetic energy W given to the penetrator by each hammer blow. Unit: J. Range: (0, inf).");
+      prm.declare_entry(
+          "Impact energy", "1", Double(),
+          "Kinetic energy W given to the penetrator by each hammer blow. Unit: J. Range: (0, inf).");
       prm.declare_entry("Number of impacts", "100", Integer(0),
                         "Number of blows N_max. Unit: dimensionless. Range: [0, inf).");
-      prm.declare_entry("Initial embedment", "0", Double(),
-                        "Tip depth before the first blow; the run starts from the larger of this and the static "
-                        "sinkage under the penetrator's weight. Unit: m. Range: [0, inf).");
+      prm.declare_entry(
+          "Initial embedment", "0", Double(),
+          "Tip depth before the first blow; the run starts from the larger of this and the static "
+          "sinkage under the penetrator's weight. Unit: m. Range: [0, inf).");
       prm.declare_entry("Include weight", "true", Bool(),
                         "Whether the penetrator's weight M g drives it down in addition to the blows.");
-      prm.declare_entry("Target depth", "1", Double(),
-                        "Depth for the design question 'how many impacts to reach it'. Unit: m. Range: (0, inf).");
+      prm.declare_entry(
+          "Target depth", "1", Double(),
+          "Depth for the design question 'how many impacts to reach it'. Unit: m. Range: (0, inf).");
       prm.leave_subsection();
     }
 
     void declare_closed_form(dealii::ParameterHandler &prm)
     {
       prm.enter_subsection("Closed-form model");
-      prm.declare_entry("Resistance curve depth", "0.4", Double(),
-                        "Deepest tip depth of the static resistance curve written to resistance.csv. Unit: m. "
-                        "Range: (0, inf).");
+      prm.declare_entry(
+          "Resistance curve depth", "0.4", Double(),
+          "Deepest tip depth of the static resistance curve written to resistance.csv. Unit: m. "
+          "Range: (0, inf).");
       prm.declare_entry("Resistance curve points", "401", Integer(2),
                         "Number of equally spaced depths, from 0, in resistance.csv. Range: [2, inf).");
       prm.leave_subsection();
@@ -139,7 +166,8 @@ namespace penetrator::impact
       const std::string s = "Penetrator";
       PenetratorParameters p;
       // R and psi are checked by the nose itself, which the other checks need.
-      const geometry::ConcaveArcNose nose(prm.get_double("Shell radius"), prm.get_double("Caliber radius head"));
+      const geometry::ConcaveArcNose nose(prm.get_double("Shell radius"),
+                                          prm.get_double("Caliber radius head"));
       p.shell_radius = nose.shell_radius();
       p.caliber_radius_head = nose.caliber_radius_head();
       p.total_length = get_checked(prm, s, "Total length", "m", {nose.length(), false, INFINITY, false});
@@ -155,11 +183,11 @@ namespace penetrator::impact
       p.cohesion = get_checked(prm, s, "Cohesion", "Pa", non_negative());
       p.friction_angle = get_checked(prm, s, "Friction angle", "deg", {0.0, false, 90.0, false}, degree);
       p.interface_friction_angle =
-        get_checked(prm, s, "Interface friction angle", "deg", {0.0, true, 90.0, false}, degree);
+          get_checked(prm, s, "Interface friction angle", "deg", {0.0, true, 90.0, false}, degree);
       p.youngs_modulus = get_checked(prm, s, "Young's modulus", "Pa", positive());
       p.poissons_ratio = get_checked(prm, s, "Poisson's ratio", "", {-1.0, false, 0.5, false});
       p.dilatancy_angle =
-        get_checked(prm, s, "Dilatancy angle", "deg", {0.0, true, p.friction_angle / degree, true}, degree);
+          get_checked(prm, s, "Dilatancy angle", "deg", {0.0, true, p.friction_angle / degree, true}, degree);
 
       const std::string cutoff = prm.get("Tension cut-off");
       if (cutoff != "apex")
@@ -194,8 +222,8 @@ namespace penetrator::impact
       p.entry = prm.get("Parameter");
       p.values = dealii::Utilities::split_string_list(prm.get("Values"));
       if (!p.entry.empty() && p.values.empty())
-        throw std::invalid_argument("Parameter sweep/Values is empty but Parameter sweep/Parameter = '" + p.entry +
-                                    "': give at least one value");
+        throw std::invalid_argument("Parameter sweep/Values is empty but Parameter sweep/Parameter = '" +
+                                    p.entry + "': give at least one value");
       return p;
     }
   } // namespace
@@ -214,39 +242,39 @@ namespace penetrator::impact
   RunParameters parse_run_parameters(dealii::ParameterHandler &prm)
   {
     RunParameters p;
-
-    prm.enter_subsection("Penetrator");
-    p.penetrator = parse_penetrator(prm);
-    prm.leave_subsection();
-
-    prm.enter_subsection("Soil");
-    p.soil = parse_soil(prm);
-    prm.leave_subsection();
-
-    prm.enter_subsection("Environment");
-    p.gravity = get_checked(prm, "Environment", "Gravity", "m/s^2", non_negative());
-    prm.leave_subsection();
-
-    prm.enter_subsection("Impacts");
-    p.impacts = parse_impacts(prm);
-    prm.leave_subsection();
-
-    prm.enter_subsection("Closed-form model");
-    p.closed_form.resistance_curve_depth =
-      get_checked(prm, "Closed-form model", "Resistance curve depth", "m", positive());
-    p.closed_form.resistance_curve_points = prm.get_integer("Resistance curve points");
-    prm.leave_subsection();
-
-    prm.enter_subsection("Output");
-    p.output.directory = prm.get("Output directory");
-    if (p.output.directory.empty())
-      throw std::invalid_argument("Output/Output directory is empty: give a directory to write into");
-    p.output.plot_format = prm.get("Plot format");
-    prm.leave_subsection();
-
-    prm.enter_subsection("Parameter sweep");
-    p.sweep = parse_sweep(prm);
-    prm.leave_subsection();
+    {
+      SubsectionScope scope(prm, "Penetrator");
+      p.penetrator = parse_penetrator(prm);
+    }
+    {
+      SubsectionScope scope(prm, "Soil");
+      p.soil = parse_soil(prm);
+    }
+    {
+      SubsectionScope scope(prm, "Environment");
+      p.gravity = get_checked(prm, "Environment", "Gravity", "m/s^2", non_negative());
+    }
+    {
+      SubsectionScope scope(prm, "Impacts");
+      p.impacts = parse_impacts(prm);
+    }
+    {
+      SubsectionScope scope(prm, "Closed-form model");
+      p.closed_form.resistance_curve_depth =
+          get_checked(prm, "Closed-form model", "Resistance curve depth", "m", positive());
+      p.closed_form.resistance_curve_points = prm.get_integer("Resistance curve points");
+    }
+    {
+      SubsectionScope scope(prm, "Output");
+      p.output.directory = prm.get("Output directory");
+      if (p.output.directory.empty())
+        throw std::invalid_argument("Output/Output directory is empty: give a directory to write into");
+      p.output.plot_format = prm.get("Plot format");
+    }
+    {
+      SubsectionScope scope(prm, "Parameter sweep");
+      p.sweep = parse_sweep(prm);
+    }
     return p;
   }
 } // namespace penetrator::impact

@@ -23,30 +23,30 @@ namespace penetrator::impact
   /** The regolith (subsection Soil). SI units, angles in rad. */
   struct SoilParameters
   {
-    double density;                  ///< rho, kg/m^3
-    double cohesion;                 ///< c, Pa
-    double friction_angle;           ///< phi, rad
-    double interface_friction_angle; ///< delta, rad
-    double youngs_modulus;           ///< E, Pa
-    double poissons_ratio;           ///< nu
-    double dilatancy_angle;          ///< rad
+    double density;                       ///< rho, kg/m^3
+    double cohesion;                      ///< c, Pa
+    double friction_angle;                ///< phi, rad
+    double interface_friction_angle;      ///< delta, rad
+    double youngs_modulus;                ///< E, Pa
+    double poissons_ratio;                ///< nu
+    double dilatancy_angle;               ///< rad
     std::optional<double> tension_cutoff; ///< Pa; empty: at the apex c cot(phi)
   };
 
   /** The hammer blows (subsection Impacts). */
   struct ImpactParameters
   {
-    double impact_energy;          ///< W, J
+    double impact_energy; ///< W, J
     unsigned int number_of_impacts;
-    double initial_embedment;      ///< m
+    double initial_embedment; ///< m
     bool include_weight;
-    double target_depth;           ///< m
+    double target_depth; ///< m
   };
 
   /** Subsection Closed-form model. */
   struct ClosedFormParameters
   {
-    double resistance_curve_depth;         ///< m
+    double resistance_curve_depth; ///< m
     unsigned int resistance_curve_points;
   };
 

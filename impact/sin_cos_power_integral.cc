@@ -14,9 +14,11 @@ namespace penetrator::impact
       const double s = std::sin(x);
       const double c = std::cos(x);
       if (m >= 2)
-        return -std::pow(s, m - 1) * std::pow(c, n + 1) / (m + n) + (m - 1.0) / (m + n) * antiderivative(m - 2, n, x);
+        return -std::pow(s, m - 1) * std::pow(c, n + 1) / (m + n) +
+               (m - 1.0) / (m + n) * antiderivative(m - 2, n, x);
       if (n >= 2)
-        return std::pow(s, m + 1) * std::pow(c, n - 1) / (m + n) + (n - 1.0) / (m + n) * antiderivative(m, n - 2, x);
+        return std::pow(s, m + 1) * std::pow(c, n - 1) / (m + n) +
+               (n - 1.0) / (m + n) * antiderivative(m, n - 2, x);
       if (m == 0 && n == 0)
         return x;
       if (m == 1 && n == 0)

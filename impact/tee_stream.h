@@ -15,9 +15,10 @@ namespace penetrator::impact
   {
   public:
     explicit TeeStream(std::ostream &terminal)
-      : std::ostream(&buffer_)
-      , buffer_(terminal.rdbuf(), copy_.rdbuf())
-    {}
+        : std::ostream(&buffer_)
+        , buffer_(terminal.rdbuf(), copy_.rdbuf())
+    {
+    }
 
     std::string copy() const { return copy_.str(); }
 
@@ -26,9 +27,10 @@ namespace penetrator::impact
     {
     public:
       TeeBuffer(std::streambuf *first, std::streambuf *second)
-        : first_(first)
-        , second_(second)
-      {}
+          : first_(first)
+          , second_(second)
+      {
+      }
 
     protected:
       int_type overflow(int_type c) override

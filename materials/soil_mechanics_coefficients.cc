@@ -22,7 +22,8 @@ namespace penetrator::materials
     // Nq - 1 = exp(pi tan phi + ln Kp) - 1 with ln Kp = 2 atanh(sin phi):
     // expm1 keeps the difference accurate for small phi, where both Nq - 1
     // and tan phi vanish.
-    const double nq_minus_one = std::expm1(M_PI * std::tan(friction_angle) + 2.0 * std::atanh(std::sin(friction_angle)));
+    const double nq_minus_one =
+        std::expm1(M_PI * std::tan(friction_angle) + 2.0 * std::atanh(std::sin(friction_angle)));
     return nq_minus_one / std::tan(friction_angle);
   }
 } // namespace penetrator::materials

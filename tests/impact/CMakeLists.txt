@@ -1,0 +1,10 @@
+add_gtest(nose_profile_test SOURCES nose_profile_test.cc DEPENDS geometry GTest::gtest_main)
+add_gtest(closed_form_model_test SOURCES closed_form_model_test.cc DEPENDS impact GTest::gtest_main)
+add_gtest(closed_form_numerics_test SOURCES closed_form_numerics_test.cc DEPENDS impact GTest::gtest_main)
+
+add_gtest(penetrator_executable_test SOURCES penetrator_executable_test.cc DEPENDS GTest::gtest_main
+  LABELS integration)
+target_compile_definitions(penetrator_executable_test PRIVATE
+  PENETRATOR_EXECUTABLE="$<TARGET_FILE:penetrator>"
+  PENETRATOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(penetrator_executable_test penetrator)
