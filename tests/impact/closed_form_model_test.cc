@@ -46,6 +46,13 @@ namespace
     }
   };
 
+  Case case_with_psi(const double psi)
+  {
+    Case c;
+    c.psi = psi;
+    return c;
+  }
+
   // The definitions, written out independently of the model's code.
   struct Definitions
   {
@@ -157,8 +164,7 @@ TEST(ClosedFormResistance, NoseAndShellEqualQuadratureOfTheirDefinitions)
 {
   for (const double psi : {0.75, 2.0, 4.0})
     {
-      Case c;
-      c.psi = psi;
+      const Case c = case_with_psi(psi);
       const auto model = c.model();
       const Definitions definitions(c);
       for (const double D : depths_in_all_stages(model))
@@ -234,8 +240,7 @@ TEST(ClosedFormEnergy, EqualsQuadratureOfItsDefinition)
 {
   for (const double psi : {0.75, 2.0, 4.0})
     {
-      Case c;
-      c.psi = psi;
+      const Case c = case_with_psi(psi);
       const auto model = c.model();
       const Definitions definitions(c);
       for (const double D : depths_in_all_stages(model))
@@ -305,8 +310,7 @@ TEST(ClosedFormImpacts, EnergyBalanceHoldsForEveryImpact)
 {
   for (const double psi : {0.75, 2.0, 4.0})
     {
-      Case c;
-      c.psi = psi;
+      const Case c = case_with_psi(psi);
       const auto model = c.model();
       const double W = 1.0;
       const auto records = model.impact_sequence(model.initial_depth(0.0), W, 300);
@@ -322,8 +326,7 @@ TEST(ClosedFormImpacts, DepthIncreasesWhileTheIncrementFalls)
 {
   for (const double psi : {0.75, 2.0, 4.0})
     {
-      Case c;
-      c.psi = psi;
+      const Case c = case_with_psi(psi);
       const auto model = c.model();
       const auto records = model.impact_sequence(model.initial_depth(0.0), 1.0, 300);
       bool stages_seen[4] = {false, false, false, false};
