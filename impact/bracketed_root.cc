@@ -20,40 +20,53 @@ namespace penetrator::impact
     // A root at zero has no relative scale; fall back to a small fraction of
     // the initial bracket.
     const double floor_scale = 1e-3 * std::abs(upper - lower);
-    int side_kept = 0;
+    enum class End
+    {
+      none,
+      lower,
+      upper
+    } last_retained = End::none;
+    unsigned int times_retained = 0;
     for (unsigned int iteration = 0; iteration < 200; ++iteration)
       {
-        const double width = upper - lower;
         const double scale = std::max({std::abs(lower), std::abs(upper), floor_scale});
-        if (std::abs(width) <= relative_tolerance * scale)
-          break;
+        if (std::abs(upper - lower) <= relative_tolerance * scale)
+          return 0.5 * (lower + upper);
 
         double x = (lower * f_upper - upper * f_lower) / (f_upper - f_lower);
-        // Fall back to bisection when the secant leaves the bracket or when
-        // one end has been kept twice running (regula falsi stalls there).
-        if (!(x > std::min(lower, upper) && x < std::max(lower, upper)) || std::abs(side_kept) > 2)
+        // Bisect when the secant leaves the bracket, or when one end has been
+        // kept three times running despite the Illinois halving.
+        if (!(x > std::min(lower, upper) && x < std::max(lower, upper)) || times_retained >= 3)
           {
             x = 0.5 * (lower + upper);
-            side_kept = 0;
+            times_retained = 0;
+            last_retained = End::none;
           }
         const double f_x = f(x);
         if (f_x == 0.0)
           return x;
-        if ((f_x > 0.0) == (f_upper > 0.0))
+        const End retained = (f_x > 0.0) == (f_upper > 0.0) ? End::lower : End::upper;
+        if (retained == End::lower)
           {
             upper = x;
             f_upper = f_x;
-            f_lower *= 0.5; // Illinois: halve the value at the end kept
-            side_kept = side_kept < 0 ? side_kept - 1 : -1;
           }
         else
           {
             lower = x;
             f_lower = f_x;
-            f_upper *= 0.5;
-            side_kept = side_kept > 0 ? side_kept + 1 : 1;
           }
+        // Illinois: an end kept twice running has its value halved, which
+        // pulls the next secant towards it.
+        if (retained == last_retained)
+          {
+            ++times_retained;
+            (retained == End::lower ? f_lower : f_upper) *= 0.5;
+          }
+        else
+          times_retained = 1;
+        last_retained = retained;
       }
-    return 0.5 * (lower + upper);
+    throw std::runtime_error("find_bracketed_root: no convergence in 200 iterations");
   }
 } // namespace penetrator::impact

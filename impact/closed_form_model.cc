@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
+#include <stdexcept>
 
 namespace penetrator::impact
 {
@@ -19,6 +21,8 @@ namespace penetrator::impact
     constexpr double quadrature_relative_tolerance = 1e-13;
     constexpr double root_relative_tolerance = 1e-13;
   } // namespace
+
+  const double ClosedFormPenetrationModel::maximum_caliber_radius_head = 10.0;
 
   ClosedFormPenetrationModel::ClosedFormPenetrationModel(const geometry::ConcaveArcNose &nose,
                                                          const double shell_length, const double moving_mass,
@@ -34,6 +38,7 @@ namespace penetrator::impact
       , nc_(materials::bearing_capacity_factor_nc(soil.friction_angle))
       , buried_nose_(buried_nose_resistance())
   {
+    check_inputs(soil);
     const double l = nose_.length();
     const double L = shell_length_;
     energy_scale_ = resistance(l) * l;
@@ -65,6 +70,24 @@ namespace penetrator::impact
     stage_three_energy_.coefficients = {
         {stage_two_energy_.value(l + L), resistance(l + L) - weight_,
          0.5 * (nose_slope + two_pi_r_mu * soil_.unit_weight * passive_coefficient_ * L), 0.0}};
+  }
+
+  void ClosedFormPenetrationModel::check_inputs(const ClosedFormSoil &soil) const
+  {
+    std::ostringstream message;
+    if (nose_.caliber_radius_head() > maximum_caliber_radius_head)
+      message << "Penetrator/Caliber radius head = " << nose_.caliber_radius_head()
+              << " is outside the range [0.5, " << maximum_caliber_radius_head
+              << "] of the closed-form model (beyond it the closed-form coefficients of the buried nose "
+                 "lose more than 1e-10 to cancellation)";
+    else if (!std::isfinite(nq_) || !std::isfinite(nc_))
+      message << "Soil/Friction angle = " << soil.friction_angle * 180.0 / M_PI
+              << " deg is too close to 90 deg for the closed-form model: Nq = exp(pi tan phi) Kp overflows";
+    else if (soil.unit_weight == 0.0 && soil.cohesion == 0.0)
+      message << "Soil/Cohesion = 0 Pa with a weightless soil (Environment/Gravity = 0 m/s^2) has no "
+                 "strength: the closed-form resistance is zero at every depth";
+    if (!message.str().empty())
+      throw std::invalid_argument(message.str());
   }
 
   double ClosedFormPenetrationModel::bearing_stress(const double overburden_depth) const
@@ -126,7 +149,9 @@ namespace penetrator::impact
     const auto p_times_w = [&](const double beta) {
       const double s = std::sin(beta);
       const double c = std::cos(beta);
-      return nose_face_pressure(beta, depth - S * c) * (1.0 - s) * (c + mu * s);
+      // 1 - sin(beta) = 2 sin^2((pi/2 - beta) / 2), free of cancellation at the tip.
+      const double one_minus_sin = 2.0 * std::pow(std::sin(0.5 * (half_pi - beta)), 2);
+      return nose_face_pressure(beta, depth - S * c) * one_minus_sin * (c + mu * s);
     };
     return 2.0 * M_PI * S * S * integrate_gauss_legendre(p_times_w, std::acos(depth / S), half_pi);
   }
@@ -187,7 +212,7 @@ namespace penetrator::impact
     const double end_of_stage_two = l + shell_length_;
     const double D_s = static_sinkage_;
 
-    if (D_s < l && energy <= stage_one_energy(l))
+    if (D_s < l && energy <= stage_two_energy_.value(l))
       return find_bracketed_root([&](const double D) { return stage_one_energy(D) - energy; }, D_s, l,
                                  root_relative_tolerance);
 

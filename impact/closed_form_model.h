@@ -48,10 +48,23 @@ namespace penetrator::impact
   {
   public:
     /**
+     * The slenderest nose the model accepts: the closed-form coefficients of
+     * the buried nose are differences of antiderivatives over [beta0, pi/2],
+     * an interval that shrinks as psi grows, and they stay within 1e-10 of
+     * quadrature up to this psi (tested).
+     */
+    static const double maximum_caliber_radius_head;
+
+    /**
      * @param shell_length L, m, > 0.
      * @param moving_mass M, kg, > 0.
      * @param weight_acceleration g_w, m/s^2: g when the penetrator's weight
      *        is included, 0 when it is not.
+     *
+     * Throws std::invalid_argument, naming the parameter-file entry, for a
+     * psi above maximum_caliber_radius_head, a friction angle so close to
+     * 90 deg that Nq overflows, and a soil without strength (no cohesion and
+     * no weight), for which no depth would stop the penetrator.
      */
     ClosedFormPenetrationModel(const geometry::ConcaveArcNose &nose, double shell_length, double moving_mass,
                                double weight_acceleration, const ClosedFormSoil &soil);
@@ -107,6 +120,8 @@ namespace penetrator::impact
     double impacts_to_reach(double target_depth, double initial_depth, double impact_energy) const;
 
   private:
+    void check_inputs(const ClosedFormSoil &soil) const;
+
     struct LinearInDepth
     {
       double slope;     ///< N/m

@@ -57,18 +57,17 @@ namespace penetrator::impact
       return previous;
     }
 
-    struct ClosedFormResult
+    std::vector<ImpactRecord> impact_sequence(const ClosedFormPenetrationModel &model,
+                                              const ImpactParameters &impacts)
     {
-      std::vector<ImpactRecord> records;
-      double impacts_to_target;
-    };
+      return model.impact_sequence(model.initial_depth(impacts.initial_embedment), impacts.impact_energy,
+                                   impacts.number_of_impacts);
+    }
 
-    ClosedFormResult evaluate(const ClosedFormPenetrationModel &model, const RunParameters &parameters)
+    double impacts_to_target(const ClosedFormPenetrationModel &model, const ImpactParameters &impacts)
     {
-      const auto &impacts = parameters.impacts;
-      const double initial_depth = model.initial_depth(impacts.initial_embedment);
-      return {model.impact_sequence(initial_depth, impacts.impact_energy, impacts.number_of_impacts),
-              model.impacts_to_reach(impacts.target_depth, initial_depth, impacts.impact_energy)};
+      return model.impacts_to_reach(impacts.target_depth, model.initial_depth(impacts.initial_embedment),
+                                    impacts.impact_energy);
     }
 
     // Every sweep configuration, parsed and checked before any output.
@@ -111,56 +110,55 @@ namespace penetrator::impact
 
   ClosedFormStudy::ClosedFormStudy(dealii::ParameterHandler &prm, const RunParameters &parameters)
       : parameters_(parameters)
-      , sweep_(sweep_configurations(prm, parameters.sweep))
+      , model_(make_closed_form_model(parameters))
+      , records_(impact_sequence(model_, parameters.impacts))
+      , impacts_to_target_(impacts_to_target(model_, parameters.impacts))
   {
+    const std::vector<RunParameters> sweep = sweep_configurations(prm, parameters.sweep);
+    for (std::size_t i = 0; i < sweep.size(); ++i)
+      {
+        const ClosedFormPenetrationModel model = make_closed_form_model(sweep[i]);
+        sweep_rows_.push_back({parameters.sweep.values[i],
+                               impact_sequence(model, sweep[i].impacts).back().depth,
+                               impacts_to_target(model, sweep[i].impacts)});
+      }
   }
 
   void ClosedFormStudy::write(std::ostream &log) const
   {
     const std::filesystem::path directory(parameters_.output.directory);
-    const ClosedFormPenetrationModel model = make_closed_form_model(parameters_);
-    const ClosedFormResult result = evaluate(model, parameters_);
-    const auto &nose = model.nose();
+    const auto &nose = model_.nose();
     const auto &impacts = parameters_.impacts;
 
     log << "Closed-form soil-failure model (CLOSED_FORM.md)\n"
         << "  nose length l = R sqrt(4 psi - 1)  = " << nose.length() * 1e3 << " mm\n"
-        << "  shell length L = total length - l   = " << model.shell_length() * 1e3 << " mm\n"
-        << "  Kp = " << model.passive_coefficient() << ", Nq = " << model.bearing_factor_nq()
-        << ", Nc = " << model.bearing_factor_nc() << " (friction angle "
+        << "  shell length L = total length - l   = " << model_.shell_length() * 1e3 << " mm\n"
+        << "  Kp = " << model_.passive_coefficient() << ", Nq = " << model_.bearing_factor_nq()
+        << ", Nc = " << model_.bearing_factor_nc() << " (friction angle "
         << parameters_.soil.friction_angle * 180 / M_PI << " deg)\n"
-        << "  static sinkage D_s                  = " << model.static_sinkage() * 1e3 << " mm\n"
-        << "  initial depth D_0                   = " << result.records.front().depth * 1e3 << " mm\n"
+        << "  static sinkage D_s                  = " << model_.static_sinkage() * 1e3 << " mm\n"
+        << "  initial depth D_0                   = " << records_.front().depth * 1e3 << " mm\n"
         << "  depth after " << impacts.number_of_impacts << " impacts of " << impacts.impact_energy
-        << " J  = " << result.records.back().depth * 1e3 << " mm (stage "
-        << static_cast<int>(result.records.back().stage) << ")\n"
-        << "  impacts to reach the target depth " << impacts.target_depth
-        << " m = " << result.impacts_to_target << " (" << std::ceil(result.impacts_to_target)
-        << " whole impacts)\n";
+        << " J  = " << records_.back().depth * 1e3 << " mm (stage " << static_cast<int>(records_.back().stage)
+        << ")\n"
+        << "  impacts to reach the target depth " << impacts.target_depth << " m = " << impacts_to_target_
+        << " (" << std::ceil(impacts_to_target_) << " whole impacts)\n";
 
-    write_impact_sequence_csv((directory / "closed_form.csv").string(), result.records);
-    write_resistance_csv((directory / "resistance.csv").string(), model,
+    write_impact_sequence_csv((directory / "closed_form.csv").string(), records_);
+    write_resistance_csv((directory / "resistance.csv").string(), model_,
                          parameters_.closed_form.resistance_curve_depth,
                          parameters_.closed_form.resistance_curve_points);
     log << "  wrote " << (directory / "closed_form.csv").string() << ", "
         << (directory / "resistance.csv").string() << "\n";
     log << "  " << plot_depth_curve(directory.string(), parameters_.output.plot_format) << "\n";
 
-    if (!sweep_.empty())
+    if (!sweep_rows_.empty())
       {
-        std::vector<SweepResult> rows;
-        log << "Parameter sweep over " << parameters_.sweep.entry << "\n";
-        for (std::size_t i = 0; i < sweep_.size(); ++i)
-          {
-            const ClosedFormResult swept = evaluate(make_closed_form_model(sweep_[i]), sweep_[i]);
-            rows.push_back(
-                {parameters_.sweep.values[i], swept.records.back().depth, swept.impacts_to_target});
-            log << "  " << parameters_.sweep.values[i] << ": depth after "
-                << sweep_[i].impacts.number_of_impacts << " impacts = " << rows.back().final_depth * 1e3
-                << " mm, impacts to " << sweep_[i].impacts.target_depth
-                << " m = " << rows.back().impacts_to_target << "\n";
-          }
-        write_sweep_csv((directory / "sweep.csv").string(), parameters_.sweep.entry, rows);
+        log << "Parameter sweep over " << parameters_.sweep.entry << " (other entries as above)\n";
+        for (const auto &row : sweep_rows_)
+          log << "  " << row.value << ": depth after the last impact = " << row.final_depth * 1e3
+              << " mm, impacts to the target depth = " << row.impacts_to_target << "\n";
+        write_sweep_csv((directory / "sweep.csv").string(), parameters_.sweep.entry, sweep_rows_);
         log << "  wrote " << (directory / "sweep.csv").string() << "\n";
       }
   }

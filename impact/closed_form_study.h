@@ -1,6 +1,7 @@
 #pragma once
 
 #include "impact/closed_form_model.h"
+#include "impact/closed_form_outputs.h"
 #include "impact/run_parameters.h"
 
 #include <ostream>
@@ -17,20 +18,20 @@ namespace penetrator::impact
   ClosedFormPenetrationModel make_closed_form_model(const RunParameters &parameters);
 
   /**
-   * The closed-form part of a run, checked on construction and carried out
-   * by write(): closed_form.csv, resistance.csv, the plot and, when a sweep
-   * is configured, sweep.csv in the output directory, with the results
-   * reported with units on a log stream.
+   * The closed-form part of a run. The constructor computes everything, so
+   * that any input the model refuses is refused before output begins;
+   * write() then writes closed_form.csv, resistance.csv, the plot and, when
+   * a sweep is configured, sweep.csv into the output directory, and reports
+   * the results with units on a log stream.
    */
   class ClosedFormStudy
   {
   public:
     /**
-     * Checks every sweep value (throwing std::invalid_argument naming the
-     * swept entry, the value and the allowed range) so that a bad value is
-     * refused before anything is written. prm is the handler the parameters
-     * were read from; the swept entry is set in it value by value and then
-     * restored.
+     * Computes the run and every sweep value, throwing std::invalid_argument
+     * naming the entry, the value and the allowed range for a value the
+     * model refuses. prm is the handler the parameters were read from; the
+     * swept entry is set in it value by value and then restored.
      */
     ClosedFormStudy(dealii::ParameterHandler &prm, const RunParameters &parameters);
 
@@ -39,6 +40,9 @@ namespace penetrator::impact
 
   private:
     RunParameters parameters_;
-    std::vector<RunParameters> sweep_;
+    ClosedFormPenetrationModel model_;
+    std::vector<ImpactRecord> records_;
+    double impacts_to_target_;
+    std::vector<SweepResult> sweep_rows_;
   };
 } // namespace penetrator::impact

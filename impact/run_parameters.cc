@@ -58,7 +58,8 @@ namespace penetrator::impact
                         "Unit: m. Range: (0, inf).");
       prm.declare_entry("Caliber radius head", "2", Double(),
                         "Caliber-radius-head psi of the concave arc nose: the camber radius is S = 2 psi R "
-                        "and the nose length l = R sqrt(4 psi - 1). Unit: dimensionless. Range: [0.5, inf).");
+                        "and the nose length l = R sqrt(4 psi - 1). Unit: dimensionless. Range: [0.5, inf); "
+                        "the closed-form model accepts [0.5, 10].");
       prm.declare_entry("Total length", "0.325", Double(),
                         "Length of the penetrator from tip to rear, nose included; the shell length is "
                         "L = total length - l. Unit: m. Range: (l, inf).");

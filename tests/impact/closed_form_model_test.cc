@@ -194,6 +194,10 @@ TEST(ClosedFormResistance, NoseFacePressureIsCauchysFormula)
     {
       EXPECT_NEAR(model.nose_face_pressure(0.0, h) / definitions.sigma_v(h), 1.0, 1e-14);
       EXPECT_NEAR(model.nose_face_pressure(M_PI / 2, h) / definitions.sigma_h(h), 1.0, 1e-14);
+      const double beta = 0.6;
+      EXPECT_NEAR(model.nose_face_pressure(beta, h) / (definitions.sigma_v(h) * std::pow(std::cos(beta), 2) +
+                                                       definitions.sigma_h(h) * std::pow(std::sin(beta), 2)),
+                  1.0, 1e-14);
       EXPECT_NEAR(model.bearing_stress(h) / definitions.sigma_v(h), 1.0, 1e-14);
       EXPECT_NEAR(model.passive_stress(h) / definitions.sigma_h(h), 1.0, 1e-14);
     }
@@ -223,16 +227,20 @@ TEST(ClosedFormResistance, NoseResistanceIsLinearAndShellQuadraticBeyondTheNose)
 
 TEST(ClosedFormResistance, ContinuousAtStageBoundaries)
 {
-  const auto model = Case().model();
-  const double l = model.nose().length();
-  const double L = model.shell_length();
-  for (const double boundary : {l, l + L})
+  for (const double psi : {0.75, 2.0, 4.0, 10.0})
     {
-      // F is Lipschitz with a slope of order F(boundary) / l, so one-sided
-      // values 1e-9 l apart differ by ~1e-9 F: a jump would be of order F.
-      const double h = 1e-9 * l;
-      const double scale = model.resistance(boundary);
-      EXPECT_NEAR((model.resistance(boundary + h) - model.resistance(boundary - h)) / scale, 0.0, 1e-7);
+      const auto model = case_with_psi(psi).model();
+      const double l = model.nose().length();
+      const double L = model.shell_length();
+      for (const double boundary : {l, l + L})
+        {
+          // F is Lipschitz with a slope of order F(boundary) / l, so one-sided
+          // values 1e-9 l apart differ by ~1e-9 F: a jump would be of order F.
+          const double h = 1e-9 * l;
+          const double scale = model.resistance(boundary);
+          EXPECT_NEAR((model.resistance(boundary + h) - model.resistance(boundary - h)) / scale, 0.0, 1e-7)
+              << "psi = " << psi;
+        }
     }
 }
 
@@ -251,22 +259,25 @@ TEST(ClosedFormEnergy, EqualsQuadratureOfItsDefinition)
 
 TEST(ClosedFormEnergy, ContinuouslyDifferentiableAtStageBoundaries)
 {
-  const auto model = Case().model();
-  const double l = model.nose().length();
-  const double L = model.shell_length();
-  const double weight = Case().mass * Case().gravity;
-  for (const double boundary : {l, l + L})
+  for (const double psi : {0.75, 2.0, 4.0, 10.0})
     {
-      const double h = 1e-6 * l;
-      const double G = model.energy_function(boundary);
-      const double left_slope = (G - model.energy_function(boundary - h)) / h;
-      const double right_slope = (model.energy_function(boundary + h) - G) / h;
-      const double slope = model.resistance(boundary) - weight;
-      // One-sided difference quotients err by F' h / 2 ~ 1e-6 F: a kink in
-      // G (a jump in G') would be of order F.
-      EXPECT_NEAR(left_slope / slope, 1.0, 1e-5) << "boundary " << boundary;
-      EXPECT_NEAR(right_slope / slope, 1.0, 1e-5) << "boundary " << boundary;
-      EXPECT_NEAR(model.energy_function(boundary + 1e-12 * l), G, 1e-10 * std::abs(G));
+      const auto model = case_with_psi(psi).model();
+      const double l = model.nose().length();
+      const double L = model.shell_length();
+      const double weight = Case().mass * Case().gravity;
+      for (const double boundary : {l, l + L})
+        {
+          const double h = 1e-6 * l;
+          const double G = model.energy_function(boundary);
+          const double left_slope = (G - model.energy_function(boundary - h)) / h;
+          const double right_slope = (model.energy_function(boundary + h) - G) / h;
+          const double slope = model.resistance(boundary) - weight;
+          // One-sided difference quotients err by F' h / 2 ~ 1e-6 F: a kink in
+          // G (a jump in G') would be of order F.
+          EXPECT_NEAR(left_slope / slope, 1.0, 1e-5) << "boundary " << boundary;
+          EXPECT_NEAR(right_slope / slope, 1.0, 1e-5) << "boundary " << boundary;
+          EXPECT_NEAR(model.energy_function(boundary + 1e-12 * l), G, 1e-10 * std::abs(G));
+        }
     }
 }
 
@@ -296,7 +307,8 @@ TEST(ClosedFormEnergy, InverseAgreesWithBisection)
   const Definitions definitions(c);
   for (const double D : depths_in_all_stages(model))
     {
-      if (D <= model.static_sinkage())
+      // Near D_s, G' = F - M g vanishes and the root is ill-conditioned.
+      if (D <= 1.2 * model.static_sinkage())
         continue;
       const double energy = definitions.energy(D);
       const double root = bisect([&](const double x) { return definitions.energy(x) - energy; },
@@ -312,7 +324,7 @@ TEST(ClosedFormImpacts, EnergyBalanceHoldsForEveryImpact)
     {
       const Case c = case_with_psi(psi);
       const auto model = c.model();
-      const double W = 1.0;
+      const double W = 2.5; // not 1 J, so that a model ignoring W fails
       const auto records = model.impact_sequence(model.initial_depth(0.0), W, 300);
       ASSERT_EQ(records.size(), 301u);
       for (std::size_t n = 1; n < records.size(); ++n)
@@ -367,13 +379,13 @@ TEST(ClosedFormImpacts, StrongerSoilGivesLessDepthAndMoreEnergyNeverLess)
   more_interface_friction.interface_friction_angle = 40 * degree;
   EXPECT_LT(depth_after_100(more_interface_friction), D);
 
-  EXPECT_GE(depth_after_100(reference, 2.0), D);
+  // W -> 2W never decreases D_N; with the soil resisting it strictly increases it.
   for (unsigned int n : {1u, 10u, 100u})
     {
       const auto model = reference.model();
       const auto single = model.impact_sequence(model.initial_depth(0.0), 1.0, n).back().depth;
       const auto doubled = model.impact_sequence(model.initial_depth(0.0), 2.0, n).back().depth;
-      EXPECT_GE(doubled, single) << n << " impacts";
+      EXPECT_GT(doubled, single) << n << " impacts";
     }
 }
 
@@ -395,4 +407,89 @@ TEST(ClosedFormImpacts, ReferenceCaseReachesAbout160MillimetresIn100Blows)
   const double depth = model.impact_sequence(model.initial_depth(0.0), 1.0, 100).back().depth;
   EXPECT_GT(depth, 0.150);
   EXPECT_LT(depth, 0.170);
+}
+
+TEST(ClosedFormResistance, SlenderNosesUpToTheLimitMatchQuadrature)
+{
+  // The worst case for cancellation in the closed-form coefficients: no
+  // cohesion and a smooth interface, psi up to the accepted maximum.
+  for (const double psi : {6.0, ClosedFormPenetrationModel::maximum_caliber_radius_head})
+    {
+      Case c = case_with_psi(psi);
+      c.cohesion = 0.0;
+      c.interface_friction_angle = 0.0;
+      const auto model = c.model();
+      const Definitions definitions(c);
+      for (const double D : depths_in_all_stages(model))
+        EXPECT_NEAR(model.nose_resistance(D) / definitions.nose_resistance(D), 1.0, 1e-10)
+            << "psi = " << psi << ", D = " << D;
+    }
+}
+
+TEST(ClosedFormInput, RefusesWhatItCannotEvaluate)
+{
+  const auto expect_refused = [](const Case &c, const std::string &entry) {
+    try
+      {
+        c.model();
+        ADD_FAILURE() << "no error; expected one naming " << entry;
+      }
+    catch (const std::invalid_argument &error)
+      {
+        EXPECT_NE(std::string(error.what()).find(entry), std::string::npos) << error.what();
+      }
+  };
+  expect_refused(case_with_psi(10.5), "Penetrator/Caliber radius head");
+  Case steep;
+  steep.friction_angle = 89.9 * degree;
+  expect_refused(steep, "Soil/Friction angle");
+  Case strengthless;
+  strengthless.gravity = 0.0;
+  strengthless.cohesion = 0.0;
+  expect_refused(strengthless, "Soil/Cohesion");
+}
+
+TEST(ClosedFormImpacts, StaticSinkageBeyondTheNoseStartsInStageTwo)
+{
+  // A heavy penetrator on a cohesionless soil sinks past the nose under its
+  // own weight; the sequence then starts on the stage-2 polynomial.
+  Case c;
+  c.cohesion = 0.0;
+  c.friction_angle = 25 * degree;
+  c.mass = 5.0;
+  const auto model = c.model();
+  ASSERT_GT(model.static_sinkage(), model.nose().length());
+  ASSERT_LT(model.static_sinkage(), model.nose().length() + model.shell_length());
+  EXPECT_NEAR(model.resistance(model.static_sinkage()) / (c.mass * c.gravity), 1.0, 1e-10);
+  const auto records = model.impact_sequence(model.initial_depth(0.0), 1.0, 20);
+  EXPECT_EQ(records.front().stage, PenetrationStage::shell_partly_buried);
+  for (std::size_t n = 1; n < records.size(); ++n)
+    {
+      EXPECT_GT(records[n].depth, records[n - 1].depth);
+      EXPECT_NEAR(model.energy_function(records[n].depth) - model.energy_function(records[n - 1].depth), 1.0,
+                  1e-10);
+    }
+}
+
+TEST(ClosedFormImpacts, DeepEmbedmentAndWeightlessPenetrator)
+{
+  const Case c;
+  const geometry::ConcaveArcNose nose(c.shell_radius, c.psi);
+  const ClosedFormSoil soil{c.density * c.gravity, c.cohesion, c.friction_angle, c.interface_friction_angle};
+  const ClosedFormPenetrationModel weightless(nose, c.total_length - nose.length(), c.mass, 0.0, soil);
+  // Embedded beyond the nose, without weight: D_0 is the embedment and each
+  // blow's work equals the integral of F alone.
+  const double embedment = 2.0 * nose.length();
+  const auto records = weightless.impact_sequence(weightless.initial_depth(embedment), 1.5, 30);
+  EXPECT_EQ(records.front().depth, embedment);
+  const Definitions definitions(c);
+  for (std::size_t n = 1; n < records.size(); ++n)
+    {
+      const double work = composite_gauss([&](const double x) { return definitions.resistance(x); },
+                                          records[n - 1].depth, records[n].depth);
+      EXPECT_NEAR(work, 1.5, 1e-10) << "impact " << n;
+    }
+  // With the weight included, the same blows go deeper.
+  const auto model = c.model();
+  EXPECT_GT(model.impact_sequence(embedment, 1.5, 30).back().depth, records.back().depth);
 }
