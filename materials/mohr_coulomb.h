@@ -1,0 +1,104 @@
+#pragma once
+
+/**
+ * @file
+ * The Mohr–Coulomb regolith model: the stress update the explicit solver calls
+ * once per quadrature point and time step.
+ *
+ * Interface in brief:
+ *   MohrCoulombParameters p;            // SI units, radians (mohr_coulomb_parameters.h)
+ *   const MohrCoulomb soil(p);          // validates p, throws std::invalid_argument
+ *   MaterialPointState state;           // stress + plastic history (material_point_state.h)
+ *   const StressUpdateResult r = soil.update(increment_gradient, state);
+ *   r.return_type, r.plastic_dissipation
+ *
+ * increment_gradient is grad(Delta u), the gradient of the displacement
+ * increment over the step, taken with respect to the MIDPOINT configuration
+ * x^{n+1/2} = (x^n + x^{n+1}) / 2, as a 3x3 tensor (for the axisymmetric
+ * solver [[d du_r/dr, d du_r/dz, 0], [d du_z/dr, d du_z/dz, 0], [0, 0, du_r/r]]
+ * on the axes (r, z, theta)). midpoint_increment_gradient() in
+ * objective_rotation.h builds it from F_old and F_new.
+ * Why the midpoint: with it, the Hughes–Winget rotation used for the Jaumann
+ * rate is exactly the rotation of a rigid-body motion of any angle below 180
+ * degrees, and the strain increment sym(grad Delta u) is the midpoint-rule
+ * (second-order) integral of the rate of deformation.
+ *
+ * Stress is Cauchy, tension positive. A state whose stress and gradient have
+ * no (0,2) and (1,2) components (the axisymmetric case) takes a faster path
+ * with a 2x2 eigenproblem plus the hoop stress; all other states the general
+ * 3D path. Both give the same result.
+ */
+
+#include "materials/material_point_state.h"
+#include "materials/mohr_coulomb_parameters.h"
+#include "materials/mohr_coulomb_return.h"
+
+#include <deal.II/base/symmetric_tensor.h>
+#include <deal.II/base/tensor.h>
+
+namespace penetrator::materials
+{
+  /** What one stress update did, beyond the new state. */
+  struct StressUpdateResult
+  {
+    ReturnType return_type = ReturnType::elastic;
+    /**
+     * sigma_new : d_eps_p, the plastic work density of the step in J/m^3 of the
+     * current volume; the energy audit integrates it.
+     */
+    double plastic_dissipation = 0.0;
+  };
+
+  /**
+   * Hypoelastic, elastic–perfectly plastic Mohr–Coulomb soil with the Jaumann
+   * stress rate (integrated with the Hughes–Winget rotation) and the return
+   * mapping of MohrCoulombReturn in principal stresses. No allocation and no
+   * virtual call in update().
+   */
+  class MohrCoulomb
+  {
+  public:
+    /** Validates the parameters (see validate()). */
+    explicit MohrCoulomb(const MohrCoulombParameters &parameters);
+
+    /**
+     * Advances state over one step with the displacement-increment gradient
+     * taken with respect to the midpoint configuration (see the file comment):
+     * rotates the old stress, adds the elastic trial increment and returns it
+     * to the yield surface, accumulating the plastic history.
+     */
+    StressUpdateResult update(const dealii::Tensor<2, 3> &increment_gradient,
+                              MaterialPointState &state) const;
+
+    /**
+     * The return mapping alone, on a trial stress already in the current
+     * frame: replaces state.stress with the admissible stress and accumulates
+     * the plastic history of the difference.
+     */
+    StressUpdateResult return_to_yield_surface(MaterialPointState &state) const;
+
+    /** The Mohr–Coulomb yield function f in Pa of a stress (<= 0 is admissible). */
+    double yield_function(const dealii::SymmetricTensor<2, 3> &stress) const;
+
+    /** lambda tr(eps) I + 2 mu eps, in Pa. */
+    dealii::SymmetricTensor<2, 3> elastic_stress(const dealii::SymmetricTensor<2, 3> &strain) const;
+
+    /** lambda + 2 mu in Pa, which with the density gives the P-wave speed of the stable time step. */
+    double p_wave_modulus() const
+    {
+      return principal_return_.lame_lambda() + 2.0 * principal_return_.shear_modulus();
+    }
+    double shear_modulus() const { return principal_return_.shear_modulus(); }
+    double bulk_modulus() const
+    {
+      return principal_return_.lame_lambda() + 2.0 / 3.0 * principal_return_.shear_modulus();
+    }
+
+    const MohrCoulombParameters &parameters() const { return parameters_; }
+    const MohrCoulombReturn &principal_return() const { return principal_return_; }
+
+  private:
+    MohrCoulombParameters parameters_;
+    MohrCoulombReturn principal_return_;
+  };
+} // namespace penetrator::materials

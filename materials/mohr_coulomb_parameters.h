@@ -1,0 +1,47 @@
+#pragma once
+
+#include <limits>
+
+namespace penetrator::materials
+{
+  /**
+   * The constants of the elastic–perfectly plastic Mohr–Coulomb soil, in SI
+   * units and radians. The lead's `Soil` parameter subsection fills this
+   * struct (in degrees there); this folder declares no parameter entries.
+   */
+  struct MohrCoulombParameters
+  {
+    /** A tension_cutoff equal to this value places the cut-off at the apex of the cone. */
+    static constexpr double tension_cutoff_at_apex = std::numeric_limits<double>::infinity();
+
+    /** E in Pa, > 0. */
+    double youngs_modulus = 20.0e6;
+    /** nu, in (-1, 0.5). */
+    double poissons_ratio = 0.3;
+    /** c in Pa, >= 0. */
+    double cohesion = 8.0e3;
+    /** phi in rad, in (0, pi/2). */
+    double friction_angle = 0.7853981633974483;
+    /** psi in rad, in [0, phi]. */
+    double dilatancy_angle = 0.2617993877499509;
+    /**
+     * Largest admissible principal stress (tension positive) in Pa, in
+     * [0, c cot(phi)], or tension_cutoff_at_apex (the default) for the apex
+     * c cot(phi) itself.
+     */
+    double tension_cutoff = tension_cutoff_at_apex;
+  };
+
+  /**
+   * Throws std::invalid_argument if a parameter is outside its range. The
+   * message names the parameter-file entry ("Soil/Friction angle"), the value
+   * with its unit (angles in degrees) and the allowed range.
+   */
+  void validate(const MohrCoulombParameters &parameters);
+
+  /** c cot(phi): the isotropic tension at the apex of the Mohr–Coulomb cone, in Pa. */
+  double apex_stress(const MohrCoulombParameters &parameters);
+
+  /** The tension cut-off in Pa, with the default resolved to the apex stress. */
+  double effective_tension_cutoff(const MohrCoulombParameters &parameters);
+} // namespace penetrator::materials

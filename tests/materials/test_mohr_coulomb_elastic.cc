@@ -1,0 +1,48 @@
+// Elastic part of the Mohr–Coulomb update and the parameter validation.
+
+#include "materials/material_point_state.h"
+#include "materials/mohr_coulomb.h"
+
+#include <cmath>
+#include <deal.II/base/symmetric_tensor.h>
+#include <deal.II/base/tensor.h>
+#include <gtest/gtest.h>
+
+namespace
+{
+  using namespace penetrator::materials;
+
+  MohrCoulombParameters reference_soil()
+  {
+    MohrCoulombParameters p;
+    p.youngs_modulus = 20.0e6;
+    p.poissons_ratio = 0.3;
+    p.cohesion = 8.0e3;
+    p.friction_angle = 45.0 * M_PI / 180.0;
+    p.dilatancy_angle = 15.0 * M_PI / 180.0;
+    return p;
+  }
+
+  // Oracle: Hooke's law sigma = lambda tr(eps) I + 2 mu eps with lambda, mu
+  // computed here from E and nu; the tolerance is round-off of a few
+  // operations on stresses of order E * 1e-5.
+  TEST(MohrCoulombElastic, SmallStrainFromZeroStressIsHookesLaw)
+  {
+    const MohrCoulombParameters p = reference_soil();
+    const MohrCoulomb soil(p);
+    dealii::Tensor<2, 3> h;
+    h[0][0] = -1.0e-5;
+    h[1][1] = -2.0e-5;
+    h[2][2] = -1.0e-5;
+    MaterialPointState state;
+    const StressUpdateResult result = soil.update(h, state);
+    EXPECT_EQ(result.return_type, ReturnType::elastic);
+    EXPECT_FALSE(state.yielded_in_step);
+    const double lambda =
+        p.youngs_modulus * p.poissons_ratio / ((1 + p.poissons_ratio) * (1 - 2 * p.poissons_ratio));
+    const double mu = p.youngs_modulus / (2 * (1 + p.poissons_ratio));
+    EXPECT_NEAR(state.stress[0][0], lambda * -4.0e-5 + 2 * mu * -1.0e-5, 1e-8);
+    EXPECT_NEAR(state.stress[1][1], lambda * -4.0e-5 + 2 * mu * -2.0e-5, 1e-8);
+    EXPECT_EQ(state.equivalent_plastic_strain, 0.0);
+  }
+} // namespace
