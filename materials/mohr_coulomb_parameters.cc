@@ -11,12 +11,13 @@ namespace penetrator::materials
   {
     constexpr double degrees_per_radian = 180.0 / 3.14159265358979323846;
 
-    [[noreturn]] void throw_out_of_range(const std::string &entry, const double value,
-                                         const std::string &unit, const std::string &range)
+    /** unit is empty for a dimensionless parameter. */
+    [[noreturn]] void throw_out_of_range(const std::string &entry, const double value, const std::string &unit,
+                                         const std::string &range)
     {
+      const std::string unit_suffix = unit.empty() ? "" : " " + unit;
       std::ostringstream message;
-      message << entry << " = " << value << ' ' << unit << " is outside the allowed range " << range << ' '
-              << unit;
+      message << entry << " = " << value << unit_suffix << " is outside the allowed range " << range << unit_suffix;
       throw std::invalid_argument(message.str());
     }
   } // namespace
@@ -39,7 +40,7 @@ namespace penetrator::materials
     if (!(parameters.youngs_modulus > 0.0))
       throw_out_of_range("Soil/Young's modulus", parameters.youngs_modulus, "Pa", "(0, inf)");
     if (!(parameters.poissons_ratio > -1.0 && parameters.poissons_ratio < 0.5))
-      throw_out_of_range("Soil/Poisson's ratio", parameters.poissons_ratio, "(dimensionless)", "(-1, 0.5)");
+      throw_out_of_range("Soil/Poisson's ratio", parameters.poissons_ratio, "", "(-1, 0.5)");
     if (!(parameters.cohesion >= 0.0 && std::isfinite(parameters.cohesion)))
       throw_out_of_range("Soil/Cohesion", parameters.cohesion, "Pa", "[0, inf)");
 

@@ -4,3 +4,18 @@ add_gtest(test_mohr_coulomb_elastic
   DEPENDS
     materials GTest::gtest_main
   LABELS unit)
+
+add_gtest(test_mohr_coulomb_return
+  SOURCES
+    test_mohr_coulomb_return.cc
+    closest_point_projection.cc
+  DEPENDS
+    materials GTest::gtest_main
+  LABELS unit)
+
+add_gtest(test_mohr_coulomb_parameters
+  SOURCES
+    test_mohr_coulomb_parameters.cc
+  DEPENDS
+    materials GTest::gtest_main
+  LABELS unit)
