@@ -3,6 +3,7 @@ add_project_library(materials
     mohr_coulomb.cc
     mohr_coulomb_parameters.cc
     mohr_coulomb_return.cc
+    single_point_driver.cc
     objective_rotation.cc)
 
 add_project_executable(benchmark_mohr_coulomb

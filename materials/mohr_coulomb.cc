@@ -98,9 +98,13 @@ namespace penetrator::materials
 
   double MohrCoulomb::yield_function(const dealii::SymmetricTensor<2, 3> &stress) const
   {
-    double radius;
-    return principal_return_.yield_function(
-        has_principal_axis_2(stress) ? planar_principal_values(stress, radius) : dealii::eigenvalues(stress));
+    if (has_principal_axis_2(stress))
+      {
+        double radius;
+        return principal_return_.yield_function(planar_principal_values(stress, radius));
+      }
+    const auto pairs = dealii::eigenvectors(stress, dealii::SymmetricTensorEigenvectorMethod::hybrid);
+    return principal_return_.yield_function({{pairs[0].first, pairs[1].first, pairs[2].first}});
   }
 
   StressUpdateResult MohrCoulomb::update(const dealii::Tensor<2, 3> &increment_gradient,
@@ -116,23 +120,28 @@ namespace penetrator::materials
   {
     state.yielded_in_step = false;
     StressUpdateResult result;
-    const bool planar = has_principal_axis_2(state.stress);
-    double radius = 0.0;
-    std::array<double, 3> trial =
-        planar ? planar_principal_values(state.stress, radius) : dealii::eigenvalues(state.stress);
-    std::array<double, 3> principal_stress = trial;
-    result.return_type = principal_return_.return_map(principal_stress);
-    if (result.return_type == ReturnType::elastic)
-      return result;
-
-    // Directions are needed only now, after the cheap elastic check.
+    std::array<double, 3> trial;
     std::array<dealii::Tensor<1, 3>, 3> directions;
-    if (planar)
-      directions = planar_principal_directions(state.stress, radius);
+    if (has_principal_axis_2(state.stress))
+      {
+        double radius;
+        trial = planar_principal_values(state.stress, radius);
+        std::array<double, 3> returned = trial;
+        result.return_type = principal_return_.return_map(returned);
+        if (result.return_type == ReturnType::elastic)
+          return result;
+        directions = planar_principal_directions(state.stress, radius);
+      }
     else
       {
-        // Return the eigenvalues that belong to the eigenvectors; the quick
-        // ones above may differ in the last digits.
+        // deal.II's closed-form eigenvalues are fast but, near repeated
+        // values, only accurate to about 1e-8 of the deviatoric stress: they
+        // decide only states clearly inside the surface, the accurate
+        // eigensolver the rest.
+        const std::array<double, 3> quick = dealii::eigenvalues(state.stress);
+        const double margin = 1e-6 * (std::abs(quick[0]) + std::abs(quick[1]) + std::abs(quick[2]));
+        if (principal_return_.is_inside(quick, margin))
+          return result;
         const auto pairs =
             dealii::eigenvectors(state.stress, dealii::SymmetricTensorEigenvectorMethod::hybrid);
         for (unsigned int i = 0; i < 3; ++i)
@@ -140,9 +149,11 @@ namespace penetrator::materials
             trial[i] = pairs[i].first;
             directions[i] = pairs[i].second;
           }
-        principal_stress = trial;
-        result.return_type = principal_return_.return_map(principal_stress);
       }
+    std::array<double, 3> principal_stress = trial;
+    result.return_type = principal_return_.return_map(principal_stress);
+    if (result.return_type == ReturnType::elastic)
+      return result;
 
     const std::array<double, 3> corrector = {
         {trial[0] - principal_stress[0], trial[1] - principal_stress[1], trial[2] - principal_stress[2]}};

@@ -12,12 +12,13 @@ namespace penetrator::materials
     constexpr double degrees_per_radian = 180.0 / 3.14159265358979323846;
 
     /** unit is empty for a dimensionless parameter. */
-    [[noreturn]] void throw_out_of_range(const std::string &entry, const double value, const std::string &unit,
-                                         const std::string &range)
+    [[noreturn]] void throw_out_of_range(const std::string &entry, const double value,
+                                         const std::string &unit, const std::string &range)
     {
       const std::string unit_suffix = unit.empty() ? "" : " " + unit;
       std::ostringstream message;
-      message << entry << " = " << value << unit_suffix << " is outside the allowed range " << range << unit_suffix;
+      message << entry << " = " << value << unit_suffix << " is outside the allowed range " << range
+              << unit_suffix;
       throw std::invalid_argument(message.str());
     }
   } // namespace

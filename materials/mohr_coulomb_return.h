@@ -74,6 +74,16 @@ namespace penetrator::materials
       return n_phi_ * principal_stress[0] - principal_stress[2] - cohesion_term_;
     }
 
+    /**
+     * Whether sorted principal stresses stay admissible when each is moved by
+     * up to margin (Pa): a cheap elastic test for inexact eigenvalues.
+     */
+    bool is_inside(const std::array<double, 3> &principal_stress, const double margin) const
+    {
+      return yield_function(principal_stress) <= -(n_phi_ + 1.0) * margin &&
+             principal_stress[0] <= cutoff_ - margin;
+    }
+
     /** Principal stresses in Pa from principal strains, sigma_i = lambda tr(eps) + 2 mu eps_i. */
     std::array<double, 3> stress_from_strain(const std::array<double, 3> &principal_strain) const;
 

@@ -19,3 +19,17 @@ add_gtest(test_mohr_coulomb_parameters
   DEPENDS
     materials GTest::gtest_main
   LABELS unit)
+
+add_gtest(test_triaxial_compression
+  SOURCES
+    test_triaxial_compression.cc
+  DEPENDS
+    materials GTest::gtest_main
+  LABELS unit)
+
+add_gtest(test_mohr_coulomb_update
+  SOURCES
+    test_mohr_coulomb_update.cc
+  DEPENDS
+    materials GTest::gtest_main
+  LABELS unit)

@@ -52,17 +52,19 @@ namespace penetrator::materials::oracles
               shifted[k] = point[k] + increments[h][k];
             const std::array<double, 3> &a = half_spaces[h].normal;
             const std::array<double, 3> direction = stiffness_times(a);
-            const double excess = a[0] * shifted[0] + a[1] * shifted[1] + a[2] * shifted[2] - half_spaces[h].bound;
+            const double excess =
+                a[0] * shifted[0] + a[1] * shifted[1] + a[2] * shifted[2] - half_spaces[h].bound;
             const double step =
-              excess > 0.0 ? excess / (a[0] * direction[0] + a[1] * direction[1] + a[2] * direction[2]) : 0.0;
+                excess > 0.0 ? excess / (a[0] * direction[0] + a[1] * direction[1] + a[2] * direction[2])
+                             : 0.0;
             for (unsigned int k = 0; k < 3; ++k)
               {
                 point[k] = shifted[k] - step * direction[k];
                 increments[h][k] = shifted[k] - point[k];
               }
           }
-        const double moved = std::abs(point[0] - start[0]) + std::abs(point[1] - start[1]) +
-                             std::abs(point[2] - start[2]);
+        const double moved =
+            std::abs(point[0] - start[0]) + std::abs(point[1] - start[1]) + std::abs(point[2] - start[2]);
         if (sweep > 0 && moved < tolerance)
           return point;
       }

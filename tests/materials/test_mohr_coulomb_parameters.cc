@@ -4,10 +4,9 @@
 #include "materials/mohr_coulomb.h"
 #include "materials/mohr_coulomb_parameters.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <functional>
+#include <gtest/gtest.h>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -67,22 +66,29 @@ namespace
       std::vector<std::string> expected_parts;
     };
     const std::vector<Case> cases = {
-      {[](MohrCoulombParameters &p) { p.youngs_modulus = 0.0; }, {"Soil/Young's modulus = 0 Pa", "(0, inf)"}},
-      {[](MohrCoulombParameters &p) { p.youngs_modulus = -5.0e6; }, {"Soil/Young's modulus = -5e+06 Pa"}},
-      {[](MohrCoulombParameters &p) { p.poissons_ratio = 0.5; }, {"Soil/Poisson's ratio = 0.5 is outside the allowed range (-1, 0.5)"}},
-      {[](MohrCoulombParameters &p) { p.poissons_ratio = -1.0; }, {"Soil/Poisson's ratio = -1", "(-1, 0.5)"}},
-      {[](MohrCoulombParameters &p) { p.cohesion = -1.0; }, {"Soil/Cohesion = -1 Pa", "[0, inf)"}},
-      {[](MohrCoulombParameters &p) { p.friction_angle = 95.0 * degree; },
-       {"Soil/Friction angle = 95 deg is outside the allowed range (0, 90) deg"}},
-      {[](MohrCoulombParameters &p) { p.friction_angle = 0.0; }, {"Soil/Friction angle = 0 deg", "(0, 90) deg"}},
-      {[](MohrCoulombParameters &p) { p.friction_angle = 90.0 * degree; }, {"Soil/Friction angle = 90 deg"}},
-      {[](MohrCoulombParameters &p) { p.dilatancy_angle = 50.0 * degree; },
-       {"Soil/Dilatancy angle = 50 deg", "[0, 45]", "deg"}},
-      {[](MohrCoulombParameters &p) { p.dilatancy_angle = -1.0 * degree; }, {"Soil/Dilatancy angle = -1 deg"}},
-      {[](MohrCoulombParameters &p) { p.tension_cutoff = 1.1 * apex_stress(p); },
-       {"Soil/Tension cut-off = 8800 Pa", "[0, 8000]", "Pa"}},
-      {[](MohrCoulombParameters &p) { p.tension_cutoff = -1.0; }, {"Soil/Tension cut-off = -1 Pa"}},
-      {[](MohrCoulombParameters &p) { p.youngs_modulus = std::nan(""); }, {"Soil/Young's modulus = nan Pa"}}};
+        {[](MohrCoulombParameters &p) { p.youngs_modulus = 0.0; },
+         {"Soil/Young's modulus = 0 Pa", "(0, inf)"}},
+        {[](MohrCoulombParameters &p) { p.youngs_modulus = -5.0e6; }, {"Soil/Young's modulus = -5e+06 Pa"}},
+        {[](MohrCoulombParameters &p) { p.poissons_ratio = 0.5; },
+         {"Soil/Poisson's ratio = 0.5 is outside the allowed range (-1, 0.5)"}},
+        {[](MohrCoulombParameters &p) { p.poissons_ratio = -1.0; },
+         {"Soil/Poisson's ratio = -1", "(-1, 0.5)"}},
+        {[](MohrCoulombParameters &p) { p.cohesion = -1.0; }, {"Soil/Cohesion = -1 Pa", "[0, inf)"}},
+        {[](MohrCoulombParameters &p) { p.friction_angle = 95.0 * degree; },
+         {"Soil/Friction angle = 95 deg is outside the allowed range (0, 90) deg"}},
+        {[](MohrCoulombParameters &p) { p.friction_angle = 0.0; },
+         {"Soil/Friction angle = 0 deg", "(0, 90) deg"}},
+        {[](MohrCoulombParameters &p) { p.friction_angle = 90.0 * degree; },
+         {"Soil/Friction angle = 90 deg"}},
+        {[](MohrCoulombParameters &p) { p.dilatancy_angle = 50.0 * degree; },
+         {"Soil/Dilatancy angle = 50 deg", "[0, 45]", "deg"}},
+        {[](MohrCoulombParameters &p) { p.dilatancy_angle = -1.0 * degree; },
+         {"Soil/Dilatancy angle = -1 deg"}},
+        {[](MohrCoulombParameters &p) { p.tension_cutoff = 1.1 * apex_stress(p); },
+         {"Soil/Tension cut-off = 8800 Pa", "[0, 8000]", "Pa"}},
+        {[](MohrCoulombParameters &p) { p.tension_cutoff = -1.0; }, {"Soil/Tension cut-off = -1 Pa"}},
+        {[](MohrCoulombParameters &p) { p.youngs_modulus = std::nan(""); },
+         {"Soil/Young's modulus = nan Pa"}}};
     for (const Case &c : cases)
       {
         const std::string message = message_for(c.change);

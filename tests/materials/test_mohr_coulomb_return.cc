@@ -7,11 +7,10 @@
 #include "materials/mohr_coulomb_parameters.h"
 #include "materials/mohr_coulomb_return.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <gtest/gtest.h>
 #include <random>
 
 namespace
@@ -32,13 +31,31 @@ namespace
     return p;
   }
 
-  double flow_number(const double angle) { return (1.0 + std::sin(angle)) / (1.0 - std::sin(angle)); }
+  double flow_number(const double angle)
+  {
+    return (1.0 + std::sin(angle)) / (1.0 - std::sin(angle));
+  }
 
-  Vector3 plus(const Vector3 &a, const Vector3 &b) { return {{a[0] + b[0], a[1] + b[1], a[2] + b[2]}}; }
-  Vector3 minus(const Vector3 &a, const Vector3 &b) { return {{a[0] - b[0], a[1] - b[1], a[2] - b[2]}}; }
-  Vector3 times(const double s, const Vector3 &a) { return {{s * a[0], s * a[1], s * a[2]}}; }
-  double dot(const Vector3 &a, const Vector3 &b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-  double norm(const Vector3 &a) { return std::sqrt(dot(a, a)); }
+  Vector3 plus(const Vector3 &a, const Vector3 &b)
+  {
+    return {{a[0] + b[0], a[1] + b[1], a[2] + b[2]}};
+  }
+  Vector3 minus(const Vector3 &a, const Vector3 &b)
+  {
+    return {{a[0] - b[0], a[1] - b[1], a[2] - b[2]}};
+  }
+  Vector3 times(const double s, const Vector3 &a)
+  {
+    return {{s * a[0], s * a[1], s * a[2]}};
+  }
+  double dot(const Vector3 &a, const Vector3 &b)
+  {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  }
+  double norm(const Vector3 &a)
+  {
+    return std::sqrt(dot(a, a));
+  }
 
   /** Gradient of the plastic potential N_psi s_major - s_minor of one ordering. */
   Vector3 potential_gradient(const double n_psi, const unsigned int major, const unsigned int minor)
@@ -130,7 +147,8 @@ namespace
     }
 
     /** The plastic strain increment lies in the cone of the given potential gradients. */
-    void expect_flow_along(const Vector3 &trial, const Vector3 &result, const std::vector<Vector3> &gradients) const
+    void expect_flow_along(const Vector3 &trial, const Vector3 &result,
+                           const std::vector<Vector3> &gradients) const
     {
       const Vector3 plastic_strain = model->strain_from_stress(minus(trial, result));
       std::vector<double> coefficients;
@@ -279,25 +297,25 @@ namespace
         const Vector3 g_a = potential_gradient(n_psi, 0, 2);
         switch (type)
           {
-            case ReturnType::elastic:
-              expect_equal(stress, trial, 0.0);
-              break;
-            case ReturnType::main_plane:
-              expect_flow_along(trial, stress, {g_a});
-              break;
-            case ReturnType::compression_edge:
-              EXPECT_NEAR(stress[0], stress[1], 1e-8);
-              expect_flow_along(trial, stress, {g_a, potential_gradient(n_psi, 1, 2)});
-              break;
-            case ReturnType::extension_edge:
-              EXPECT_NEAR(stress[1], stress[2], 1e-8);
-              expect_flow_along(trial, stress, {g_a, potential_gradient(n_psi, 0, 1)});
-              break;
-            case ReturnType::apex:
-              expect_equal(stress, {{model->apex_stress(), model->apex_stress(), model->apex_stress()}}, 1e-9);
-              break;
-            default:
-              ADD_FAILURE() << "tension return without a tension cut-off below the apex: " << to_string(type);
+          case ReturnType::elastic:
+            expect_equal(stress, trial, 0.0);
+            break;
+          case ReturnType::main_plane:
+            expect_flow_along(trial, stress, {g_a});
+            break;
+          case ReturnType::compression_edge:
+            EXPECT_NEAR(stress[0], stress[1], 1e-8);
+            expect_flow_along(trial, stress, {g_a, potential_gradient(n_psi, 1, 2)});
+            break;
+          case ReturnType::extension_edge:
+            EXPECT_NEAR(stress[1], stress[2], 1e-8);
+            expect_flow_along(trial, stress, {g_a, potential_gradient(n_psi, 0, 1)});
+            break;
+          case ReturnType::apex:
+            expect_equal(stress, {{model->apex_stress(), model->apex_stress(), model->apex_stress()}}, 1e-9);
+            break;
+          default:
+            ADD_FAILURE() << "tension return without a tension cut-off below the apex: " << to_string(type);
           }
       }
     for (unsigned int type = 0; type < 5; ++type)
@@ -326,19 +344,20 @@ namespace
       std::vector<std::pair<double, Vector3>> flow;
     };
     const std::vector<Case> cases = {
-      {ReturnType::tension_plane, {{cutoff, -5.0e3, -10.0e3}}, {{1.0e-3, unit(0)}}},
-      {ReturnType::tension_edge, {{cutoff, cutoff, -5.0e3}}, {{2.0e-3, unit(0)}, {1.0e-3, unit(1)}}},
-      {ReturnType::tension_corner,
-       {{cutoff, cutoff, cutoff}},
-       {{3.0e-3, unit(0)}, {2.0e-3, unit(1)}, {1.0e-3, unit(2)}}},
-      {ReturnType::shear_tension_edge, {{cutoff, 0.5 * (cutoff + minor_at_cutoff), minor_at_cutoff}},
-       {{1.0e-3, unit(0)}, {1.0e-3, g_a}}},
-      {ReturnType::shear_tension_compression_corner,
-       {{cutoff, cutoff, minor_at_cutoff}},
-       {{2.0e-3, unit(0)}, {1.0e-3, unit(1)}, {2.0e-3, g_a}, {1.0e-3, g_b}}},
-      {ReturnType::shear_tension_extension_corner,
-       {{cutoff, minor_at_cutoff, minor_at_cutoff}},
-       {{1.0e-3, unit(0)}, {2.0e-3, g_a}, {1.0e-3, g_c}}}};
+        {ReturnType::tension_plane, {{cutoff, -5.0e3, -10.0e3}}, {{1.0e-3, unit(0)}}},
+        {ReturnType::tension_edge, {{cutoff, cutoff, -5.0e3}}, {{2.0e-3, unit(0)}, {1.0e-3, unit(1)}}},
+        {ReturnType::tension_corner,
+         {{cutoff, cutoff, cutoff}},
+         {{3.0e-3, unit(0)}, {2.0e-3, unit(1)}, {1.0e-3, unit(2)}}},
+        {ReturnType::shear_tension_edge,
+         {{cutoff, 0.5 * (cutoff + minor_at_cutoff), minor_at_cutoff}},
+         {{1.0e-3, unit(0)}, {1.0e-3, g_a}}},
+        {ReturnType::shear_tension_compression_corner,
+         {{cutoff, cutoff, minor_at_cutoff}},
+         {{2.0e-3, unit(0)}, {1.0e-3, unit(1)}, {2.0e-3, g_a}, {1.0e-3, g_b}}},
+        {ReturnType::shear_tension_extension_corner,
+         {{cutoff, minor_at_cutoff, minor_at_cutoff}},
+         {{1.0e-3, unit(0)}, {2.0e-3, g_a}, {1.0e-3, g_c}}}};
     for (const Case &c : cases)
       {
         SCOPED_TRACE(to_string(c.type));
@@ -381,12 +400,9 @@ namespace
   TEST_F(ReturnMappingTest, EqualPrincipalValues)
   {
     set_up(soil(45.0, 15.0));
-    const std::vector<Vector3> trials = {{{-10.0e3, -10.0e3, -120.0e3}},
-                                         {{-10.0e3, -120.0e3, -120.0e3}},
-                                         {{30.0e3, 30.0e3, 30.0e3}},
-                                         {{-30.0e3, -30.0e3, -30.0e3}},
-                                         {{20.0e3, 20.0e3, -5.0e3}},
-                                         {{20.0e3, -5.0e3, -5.0e3}}};
+    const std::vector<Vector3> trials = {{{-10.0e3, -10.0e3, -120.0e3}}, {{-10.0e3, -120.0e3, -120.0e3}},
+                                         {{30.0e3, 30.0e3, 30.0e3}},     {{-30.0e3, -30.0e3, -30.0e3}},
+                                         {{20.0e3, 20.0e3, -5.0e3}},     {{20.0e3, -5.0e3, -5.0e3}}};
     for (const Vector3 &exact : trials)
       {
         Vector3 stress = exact;
