@@ -1,10 +1,13 @@
 // Prints stress updates per second of MohrCoulomb::update() on one core for
 // an elastic-only and a mostly-plastic strain history, on the axisymmetric
-// path (the production case) and on the general 3D path.
+// path (the production case) and on the general 3D path. Each case runs
+// several times; the fastest run is the one least disturbed by other
+// processes on the machine, the slowest shows how much they disturbed it.
 
 #include "materials/material_point_state.h"
 #include "materials/mohr_coulomb.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -68,10 +71,23 @@ namespace
     return {n_updates / seconds, n_plastic / n_updates, checksum};
   }
 
-  void print(const char *name, const Measurement &m)
+  template <typename History>
+  void report(const char *name, const MohrCoulomb &soil, const bool three_dimensional,
+              const unsigned int n_steps, const History &increment_gradient)
   {
-    std::printf("%-34s %12.3e updates/s   plastic fraction %5.3f   (checksum %.6e)\n", name,
-                m.updates_per_second, m.plastic_fraction, m.checksum);
+    constexpr unsigned int n_runs = 5;
+    Measurement fastest = measure(soil, three_dimensional, n_steps, increment_gradient);
+    double slowest = fastest.updates_per_second;
+    for (unsigned int run = 1; run < n_runs; ++run)
+      {
+        const Measurement m = measure(soil, three_dimensional, n_steps, increment_gradient);
+        slowest = std::min(slowest, m.updates_per_second);
+        if (m.updates_per_second > fastest.updates_per_second)
+          fastest = m;
+      }
+    std::printf(
+        "%-30s %10.3e updates/s (slowest of %u runs %9.3e)   plastic fraction %5.3f   (checksum %.6e)\n",
+        name, fastest.updates_per_second, n_runs, slowest, fastest.plastic_fraction, fastest.checksum);
   }
 } // namespace
 
@@ -131,9 +147,9 @@ int main()
   };
 
   std::printf("MohrCoulomb::update on one core, %u points x %u steps per case\n", n_points, n_steps);
-  print("axisymmetric, elastic history", measure(soil, false, n_steps, elastic_history(false)));
-  print("axisymmetric, mostly plastic", measure(soil, false, n_steps, plastic_history(false)));
-  print("3D, elastic history", measure(soil, true, n_steps, elastic_history(true)));
-  print("3D, mostly plastic", measure(soil, true, n_steps, plastic_history(true)));
+  report("axisymmetric, elastic history", soil, false, n_steps, elastic_history(false));
+  report("axisymmetric, mostly plastic", soil, false, n_steps, plastic_history(false));
+  report("3D, elastic history", soil, true, n_steps, elastic_history(true));
+  report("3D, mostly plastic", soil, true, n_steps, plastic_history(true));
   return 0;
 }

@@ -120,6 +120,17 @@ namespace penetrator::materials
   {
     state.yielded_in_step = false;
     StressUpdateResult result;
+    // In (sigma_1 - sigma_3) + (sigma_1 + sigma_3) sin(phi) - 2 c cos(phi) the
+    // deviatoric part is at most 2 sqrt(J2) sqrt(1 + sin^2(phi) / 3) (Cauchy–
+    // Schwarz on the deviatoric plane), so this cheap test settles most
+    // elastic states before any eigenvalue is computed.
+    const double mean_stress = dealii::trace(state.stress) / 3.0;
+    const dealii::SymmetricTensor<2, 3> deviatoric_stress = dealii::deviator(state.stress);
+    const double j2 = 0.5 * dealii::scalar_product(deviatoric_stress, deviatoric_stress);
+    const double round_off = 1e-12 * (std::abs(mean_stress) + std::sqrt(j2));
+    if (principal_return_.is_inside_inscribed_cone(mean_stress, j2, round_off))
+      return result;
+
     std::array<double, 3> trial;
     std::array<dealii::Tensor<1, 3>, 3> directions;
     if (has_principal_axis_2(state.stress))
@@ -134,14 +145,9 @@ namespace penetrator::materials
       }
     else
       {
-        // deal.II's closed-form eigenvalues are fast but, near repeated
-        // values, only accurate to about 1e-8 of the deviatoric stress: they
-        // decide only states clearly inside the surface, the accurate
-        // eigensolver the rest.
-        const std::array<double, 3> quick = dealii::eigenvalues(state.stress);
-        const double margin = 1e-6 * (std::abs(quick[0]) + std::abs(quick[1]) + std::abs(quick[2]));
-        if (principal_return_.is_inside(quick, margin))
-          return result;
+        // Not deal.II's closed-form eigenvalues: near repeated values they
+        // are only accurate to about 1e-8 of the deviatoric stress, too
+        // coarse to decide yielding.
         const auto pairs =
             dealii::eigenvectors(state.stress, dealii::SymmetricTensorEigenvectorMethod::hybrid);
         for (unsigned int i = 0; i < 3; ++i)

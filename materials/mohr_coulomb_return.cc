@@ -153,6 +153,9 @@ namespace penetrator::materials
     n_phi_ = (1.0 + sin_phi) / (1.0 - sin_phi);
     n_psi_ = (1.0 + sin_psi) / (1.0 - sin_psi);
     cohesion_term_ = 2.0 * parameters.cohesion * std::sqrt(n_phi_);
+    sin_phi_ = sin_phi;
+    cohesion_cos_phi_ = parameters.cohesion * std::cos(parameters.friction_angle);
+    inscribed_cone_slope_ = std::sqrt(1.0 + sin_phi * sin_phi / 3.0);
     apex_ = materials::apex_stress(parameters);
     cutoff_ = std::min(effective_tension_cutoff(parameters), apex_);
     cutoff_below_apex_ = cutoff_ < apex_ * (1.0 - 1e-12);

@@ -3,6 +3,7 @@
 #include "materials/mohr_coulomb_parameters.h"
 
 #include <array>
+#include <cmath>
 
 namespace penetrator::materials
 {
@@ -75,13 +76,17 @@ namespace penetrator::materials
     }
 
     /**
-     * Whether sorted principal stresses stay admissible when each is moved by
-     * up to margin (Pa): a cheap elastic test for inexact eigenvalues.
+     * A sufficient test for admissibility without a spectral decomposition:
+     * whether the stress with mean mean_stress and second deviatoric
+     * invariant j2 lies in the Drucker–Prager cone inscribed in the
+     * Mohr–Coulomb cone (and below the cut-off), by at least margin (Pa).
+     * Only a filter: stresses outside it are decided by the exact surface.
      */
-    bool is_inside(const std::array<double, 3> &principal_stress, const double margin) const
+    bool is_inside_inscribed_cone(const double mean_stress, const double j2, const double margin) const
     {
-      return yield_function(principal_stress) <= -(n_phi_ + 1.0) * margin &&
-             principal_stress[0] <= cutoff_ - margin;
+      const double root_j2 = std::sqrt(j2);
+      return inscribed_cone_slope_ * root_j2 + sin_phi_ * mean_stress - cohesion_cos_phi_ <= -margin &&
+             mean_stress + 1.1547005383792515 * root_j2 <= cutoff_ - margin;
     }
 
     /** Principal stresses in Pa from principal strains, sigma_i = lambda tr(eps) + 2 mu eps_i. */
@@ -108,6 +113,10 @@ namespace penetrator::materials
     double apex_;
     double cutoff_;
     bool cutoff_below_apex_;
+    double sin_phi_;
+    double cohesion_cos_phi_;
+    /** sqrt(1 + sin^2(phi) / 3): the largest value of the Mohr–Coulomb radius factor over the Lode angle. */
+    double inscribed_cone_slope_;
 
     /** Elastic stiffness times the gradient of g on the main plane: the direction of its return. */
     std::array<double, 3> main_plane_corrector_;

@@ -12,6 +12,8 @@
 #include <cmath>
 #include <gtest/gtest.h>
 #include <random>
+#include <set>
+#include <vector>
 
 namespace
 {
@@ -421,5 +423,123 @@ namespace
         // A perturbation of 1e-8 Pa moves the return by the same order.
         expect_equal(perturbed, stress, 1e-6);
       }
+  }
+  // Oracle: the exact yield function and cut-off. The inscribed-cone filter
+  // may only accept stresses the exact surface accepts, and it must accept
+  // some (else it is useless) but not all of the admissible ones (else it
+  // would be the surface itself).
+  TEST_F(ReturnMappingTest, InscribedConeFilterIsSufficient)
+  {
+    MohrCoulombParameters parameters = soil(45.0, 15.0);
+    parameters.tension_cutoff = 0.5 * apex_stress(parameters);
+    set_up(parameters);
+    std::mt19937 generator(11);
+    std::uniform_real_distribution<double> component(-100.0e3, 20.0e3);
+    unsigned int n_accepted = 0;
+    unsigned int n_admissible = 0;
+    for (unsigned int sample = 0; sample < 2000; ++sample)
+      {
+        Vector3 s = {{component(generator), component(generator), component(generator)}};
+        std::sort(s.begin(), s.end(), std::greater<double>());
+        const double mean = (s[0] + s[1] + s[2]) / 3.0;
+        const double j2 = 0.5 * ((s[0] - mean) * (s[0] - mean) + (s[1] - mean) * (s[1] - mean) +
+                                 (s[2] - mean) * (s[2] - mean));
+        const bool admissible = model->yield_function(s) <= 0.0 && s[0] <= model->tension_cutoff();
+        const bool accepted = model->is_inside_inscribed_cone(mean, j2, 0.0);
+        if (accepted)
+          {
+            EXPECT_TRUE(admissible) << s[0] << ' ' << s[1] << ' ' << s[2];
+          }
+        n_accepted += accepted;
+        n_admissible += admissible;
+      }
+    EXPECT_GT(n_accepted, 0u);
+    EXPECT_LT(n_accepted, n_admissible);
+  }
+
+  // Oracle: the flow rule with non-associated shear and the cut-off below the
+  // apex. Each return's plastic strain increment must lie in the cone of the
+  // gradients of the potentials active at the returned point: g_a and the
+  // neighbouring shear potentials, and the unit normals e_i of the cut-off
+  // planes (associated).
+  TEST_F(ReturnMappingTest, NonAssociatedFlowWithTensionCutOff)
+  {
+    MohrCoulombParameters parameters = soil(40.0, 10.0);
+    parameters.tension_cutoff = 0.4 * apex_stress(parameters);
+    set_up(parameters);
+    const Vector3 g_a = potential_gradient(n_psi, 0, 2);
+    const Vector3 g_b = potential_gradient(n_psi, 1, 2);
+    const Vector3 g_c = potential_gradient(n_psi, 0, 1);
+    std::mt19937 generator(5);
+    std::uniform_real_distribution<double> component(-60.0e3, 60.0e3);
+    std::set<ReturnType> seen;
+    for (unsigned int sample = 0; sample < 2000; ++sample)
+      {
+        Vector3 trial = {{component(generator), component(generator), component(generator)}};
+        std::sort(trial.begin(), trial.end(), std::greater<double>());
+        Vector3 stress = trial;
+        const ReturnType type = returned(stress);
+        seen.insert(type);
+        SCOPED_TRACE(to_string(type));
+        switch (type)
+          {
+          case ReturnType::elastic:
+            expect_equal(stress, trial, 0.0);
+            break;
+          case ReturnType::main_plane:
+            expect_flow_along(trial, stress, {g_a});
+            break;
+          case ReturnType::compression_edge:
+            expect_flow_along(trial, stress, {g_a, g_b});
+            break;
+          case ReturnType::extension_edge:
+            expect_flow_along(trial, stress, {g_a, g_c});
+            break;
+          case ReturnType::tension_plane:
+            expect_flow_along(trial, stress, {unit(0)});
+            break;
+          case ReturnType::tension_edge:
+            expect_flow_along(trial, stress, {unit(0), unit(1)});
+            break;
+          case ReturnType::tension_corner:
+            expect_flow_along(trial, stress, {unit(0), unit(1), unit(2)});
+            break;
+          case ReturnType::shear_tension_edge:
+            expect_flow_along(trial, stress, {g_a, unit(0)});
+            break;
+          case ReturnType::shear_tension_extension_corner:
+            expect_flow_along(trial, stress, {g_a, g_c, unit(0)});
+            break;
+          case ReturnType::shear_tension_compression_corner:
+            {
+              // Four generators in three dimensions: some three of them must do.
+              const std::vector<Vector3> all = {g_a, g_b, unit(0), unit(1)};
+              bool found = false;
+              for (unsigned int skip = 0; skip < 4 && !found; ++skip)
+                {
+                  std::vector<Vector3> three;
+                  for (unsigned int k = 0; k < 4; ++k)
+                    if (k != skip)
+                      three.push_back(all[k]);
+                  std::vector<double> coefficients;
+                  const Vector3 plastic_strain = model->strain_from_stress(minus(trial, stress));
+                  const double residual = least_squares_residual(three, plastic_strain, coefficients);
+                  found = residual <= 1e-9 * norm(plastic_strain) &&
+                          *std::min_element(coefficients.begin(), coefficients.end()) >=
+                              -1e-9 * norm(plastic_strain);
+                }
+              EXPECT_TRUE(found);
+              break;
+            }
+          case ReturnType::apex:
+            ADD_FAILURE() << "the apex lies beyond the cut-off";
+          }
+      }
+    // Each cut-off feature must have been exercised by the sample.
+    for (const ReturnType type :
+         {ReturnType::tension_plane, ReturnType::tension_edge, ReturnType::tension_corner,
+          ReturnType::shear_tension_edge, ReturnType::shear_tension_compression_corner,
+          ReturnType::shear_tension_extension_corner, ReturnType::main_plane})
+      EXPECT_TRUE(seen.count(type)) << to_string(type) << " never occurred";
   }
 } // namespace
