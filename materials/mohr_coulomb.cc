@@ -82,6 +82,44 @@ namespace penetrator::materials
         return {{major, hoop, minor}};
       return {{major, minor, hoop}};
     }
+
+    /**
+     * The derivative of the isotropic tensor function sigma = sum_i s_i(t) E_i
+     * of the trial stress with eigenvalues t_i and eigenprojections
+     * E_i = n_i x n_i: sum_ij (ds_i/dt_j) E_i x E_j for the values, plus
+     * sum_{i != j} (s_i - s_j) / (t_i - t_j) E_i A E_j for the turning
+     * eigenvectors, with the limit ds_i/dt_i - ds_i/dt_j for equal t_i, t_j.
+     */
+    dealii::SymmetricTensor<4, 3> spectral_derivative(const std::array<double, 3> &trial,
+                                                      const std::array<double, 3> &returned,
+                                                      const std::array<dealii::Tensor<1, 3>, 3> &directions,
+                                                      const MohrCoulombReturn::PrincipalJacobian &jacobian)
+    {
+      std::array<dealii::SymmetricTensor<2, 3>, 3> projections;
+      for (unsigned int i = 0; i < 3; ++i)
+        projections[i] = dealii::symmetrize(dealii::outer_product(directions[i], directions[i]));
+
+      const double scale = std::abs(trial[0]) + std::abs(trial[1]) + std::abs(trial[2]);
+      dealii::SymmetricTensor<4, 3> derivative;
+      for (unsigned int i = 0; i < 3; ++i)
+        for (unsigned int j = 0; j < 3; ++j)
+          {
+            derivative += jacobian[i][j] * dealii::outer_product(projections[i], projections[j]);
+            if (i == j)
+              continue;
+            const double gap = trial[i] - trial[j];
+            const double ratio = std::abs(gap) > 1e-9 * scale ? (returned[i] - returned[j]) / gap
+                                                              : jacobian[i][i] - jacobian[i][j];
+            for (unsigned int k = 0; k < 3; ++k)
+              for (unsigned int l = k; l < 3; ++l)
+                for (unsigned int m = 0; m < 3; ++m)
+                  for (unsigned int n = m; n < 3; ++n)
+                    derivative[k][l][m][n] += ratio * 0.5 *
+                                              (projections[i][k][m] * projections[j][n][l] +
+                                               projections[i][k][n] * projections[j][m][l]);
+          }
+      return derivative;
+    }
   } // namespace
 
   MohrCoulomb::MohrCoulomb(const MohrCoulombParameters &parameters)
@@ -113,13 +151,46 @@ namespace penetrator::materials
     const dealii::SymmetricTensor<2, 3> strain_increment = dealii::symmetrize(increment_gradient);
     state.stress =
         rotated(state.stress, hughes_winget_rotation(increment_gradient)) + elastic_stress(strain_increment);
-    return return_to_yield_surface(state);
+    return return_mapping(state, nullptr);
+  }
+
+  StressUpdateResult MohrCoulomb::update(const dealii::Tensor<2, 3> &increment_gradient,
+                                         MaterialPointState &state,
+                                         dealii::SymmetricTensor<4, 3> &consistent_tangent) const
+  {
+    const dealii::SymmetricTensor<2, 3> strain_increment = dealii::symmetrize(increment_gradient);
+    state.stress =
+        rotated(state.stress, hughes_winget_rotation(increment_gradient)) + elastic_stress(strain_increment);
+    dealii::SymmetricTensor<4, 3> derivative;
+    const StressUpdateResult result = return_mapping(state, &derivative);
+
+    // With D = lambda 1 x 1 + 2 mu I: derivative : D = 2 mu derivative + lambda (derivative : 1) x 1.
+    dealii::SymmetricTensor<2, 3> derivative_of_trace;
+    for (unsigned int k = 0; k < 3; ++k)
+      for (unsigned int l = k; l < 3; ++l)
+        derivative_of_trace[k][l] = derivative[k][l][0][0] + derivative[k][l][1][1] + derivative[k][l][2][2];
+    consistent_tangent = 2.0 * principal_return_.shear_modulus() * derivative +
+                         principal_return_.lame_lambda() *
+                             dealii::outer_product(derivative_of_trace, dealii::unit_symmetric_tensor<3>());
+    return result;
   }
 
   StressUpdateResult MohrCoulomb::return_to_yield_surface(MaterialPointState &state) const
   {
+    return return_mapping(state, nullptr);
+  }
+
+  StressUpdateResult MohrCoulomb::return_mapping(MaterialPointState &state,
+                                                 dealii::SymmetricTensor<4, 3> *derivative) const
+  {
     state.yielded_in_step = false;
     StressUpdateResult result;
+    const auto elastic = [&]() {
+      if (derivative != nullptr)
+        *derivative = dealii::identity_tensor<3>();
+      return result;
+    };
+
     // In (sigma_1 - sigma_3) + (sigma_1 + sigma_3) sin(phi) - 2 c cos(phi) the
     // deviatoric part is at most 2 sqrt(J2) sqrt(1 + sin^2(phi) / 3) (Cauchy–
     // Schwarz on the deviatoric plane), so this cheap test settles most
@@ -129,18 +200,21 @@ namespace penetrator::materials
     const double j2 = 0.5 * dealii::scalar_product(deviatoric_stress, deviatoric_stress);
     const double round_off = 1e-12 * (std::abs(mean_stress) + std::sqrt(j2));
     if (principal_return_.is_inside_inscribed_cone(mean_stress, j2, round_off))
-      return result;
+      return elastic();
 
     std::array<double, 3> trial;
+    std::array<double, 3> principal_stress;
     std::array<dealii::Tensor<1, 3>, 3> directions;
+    MohrCoulombReturn::PrincipalJacobian jacobian;
+    MohrCoulombReturn::PrincipalJacobian *const jacobian_wanted = derivative != nullptr ? &jacobian : nullptr;
     if (has_principal_axis_2(state.stress))
       {
         double radius;
         trial = planar_principal_values(state.stress, radius);
-        std::array<double, 3> returned = trial;
-        result.return_type = principal_return_.return_map(returned);
+        principal_stress = trial;
+        result.return_type = principal_return_.return_map(principal_stress, jacobian_wanted);
         if (result.return_type == ReturnType::elastic)
-          return result;
+          return elastic();
         directions = planar_principal_directions(state.stress, radius);
       }
     else
@@ -155,11 +229,14 @@ namespace penetrator::materials
             trial[i] = pairs[i].first;
             directions[i] = pairs[i].second;
           }
+        principal_stress = trial;
+        result.return_type = principal_return_.return_map(principal_stress, jacobian_wanted);
+        if (result.return_type == ReturnType::elastic)
+          return elastic();
       }
-    std::array<double, 3> principal_stress = trial;
-    result.return_type = principal_return_.return_map(principal_stress);
-    if (result.return_type == ReturnType::elastic)
-      return result;
+
+    if (derivative != nullptr)
+      *derivative = spectral_derivative(trial, principal_stress, directions, jacobian);
 
     const std::array<double, 3> corrector = {
         {trial[0] - principal_stress[0], trial[1] - principal_stress[1], trial[2] - principal_stress[2]}};

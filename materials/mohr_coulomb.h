@@ -11,6 +11,7 @@
  *   MaterialPointState state;           // stress + plastic history (material_point_state.h)
  *   const StressUpdateResult r = soil.update(increment_gradient, state);
  *   r.return_type, r.plastic_dissipation
+ *   soil.update(increment_gradient, state, tangent);   // also the consistent tangent (implicit steps)
  *
  * increment_gradient is grad(Delta u), the gradient of the displacement
  * increment over the step, taken with respect to the MIDPOINT configuration
@@ -71,6 +72,15 @@ namespace penetrator::materials
                               MaterialPointState &state) const;
 
     /**
+     * As update(), and also gives the consistent tangent
+     * d sigma_new / d sym(increment_gradient) in Pa with the rotation held
+     * fixed (the elastic stiffness for an elastic step). Slower than update():
+     * for implicit steps and tests, not for the explicit loop.
+     */
+    StressUpdateResult update(const dealii::Tensor<2, 3> &increment_gradient, MaterialPointState &state,
+                              dealii::SymmetricTensor<4, 3> &consistent_tangent) const;
+
+    /**
      * The return mapping alone, on a trial stress already in the current
      * frame: replaces state.stress with the admissible stress and accumulates
      * the plastic history of the difference.
@@ -98,6 +108,10 @@ namespace penetrator::materials
     const MohrCoulombReturn &principal_return() const { return principal_return_; }
 
   private:
+    /** The return of state.stress; the derivative d sigma / d sigma_trial goes to derivative if given. */
+    StressUpdateResult return_mapping(MaterialPointState &state,
+                                      dealii::SymmetricTensor<4, 3> *derivative) const;
+
     MohrCoulombParameters parameters_;
     MohrCoulombReturn principal_return_;
   };

@@ -40,15 +40,35 @@ namespace penetrator::materials
       double offset;
     };
 
+    using PrincipalJacobian = MohrCoulombReturn::PrincipalJacobian;
+
+    PrincipalJacobian identity_jacobian()
+    {
+      return {{{{1.0, 0.0, 0.0}}, {{0.0, 1.0, 0.0}}, {{0.0, 0.0, 1.0}}}};
+    }
+
+    /** The derivative of a map onto a line, point + (locator . (trial - apex)) direction. */
+    PrincipalJacobian line_jacobian(const Vector3 &direction, const Vector3 &locator)
+    {
+      PrincipalJacobian jacobian;
+      for (unsigned int i = 0; i < 3; ++i)
+        for (unsigned int j = 0; j < 3; ++j)
+          jacobian[i][j] = direction[i] * locator[j];
+      return jacobian;
+    }
+
     /**
      * Solves the consistency conditions of up to three active planes,
      * sum_j (normal_i . corrector_j) dl_j = f_i(trial), by Cramer's rule and
      * applies the correction. Returns false if the planes are dependent or a
-     * multiplier is negative beyond round-off.
+     * multiplier is negative beyond round-off. The derivative of the
+     * correction, I - sum_jl corrector_j (A^{-1})_jl normal_l^T, goes to
+     * jacobian if given.
      */
     bool return_to_planes(const ActivePlane *planes, const unsigned int n_planes, const double tolerance,
-                          Vector3 &stress)
+                          Vector3 &stress, PrincipalJacobian *jacobian)
     {
+      // Padded with the identity beyond n_planes, so that the inverse is too.
       double matrix[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
       Vector3 right_hand_side = {{0, 0, 0}};
       for (unsigned int i = 0; i < n_planes; ++i)
@@ -64,20 +84,29 @@ namespace penetrator::materials
       if (std::abs(det) <=
           1e-12 * std::sqrt(dot(column_0, column_0) * dot(column_1, column_1) * dot(column_2, column_2)))
         return false;
-      const Vector3 multipliers = {{determinant(right_hand_side, column_1, column_2) / det,
-                                    determinant(column_0, right_hand_side, column_2) / det,
-                                    determinant(column_0, column_1, right_hand_side) / det}};
+      // Rows of the inverse are the cross products of pairs of columns over det.
+      const std::array<Vector3, 3> inverse_rows = {{scaled(cross(column_1, column_2), 1.0 / det),
+                                                    scaled(cross(column_2, column_0), 1.0 / det),
+                                                    scaled(cross(column_0, column_1), 1.0 / det)}};
       Vector3 corrected = stress;
       for (unsigned int j = 0; j < n_planes; ++j)
         {
-          const double correction_size =
-              multipliers[j] * std::sqrt(dot(planes[j].corrector, planes[j].corrector));
-          if (correction_size < -tolerance)
+          const double multiplier = dot(inverse_rows[j], right_hand_side);
+          if (multiplier * std::sqrt(dot(planes[j].corrector, planes[j].corrector)) < -tolerance)
             return false;
           for (unsigned int k = 0; k < 3; ++k)
-            corrected[k] -= multipliers[j] * planes[j].corrector[k];
+            corrected[k] -= multiplier * planes[j].corrector[k];
         }
       stress = corrected;
+      if (jacobian != nullptr)
+        {
+          *jacobian = identity_jacobian();
+          for (unsigned int j = 0; j < n_planes; ++j)
+            for (unsigned int l = 0; l < n_planes; ++l)
+              for (unsigned int r = 0; r < 3; ++r)
+                for (unsigned int c = 0; c < 3; ++c)
+                  (*jacobian)[r][c] -= planes[j].corrector[r] * inverse_rows[j][l] * planes[l].normal[c];
+        }
       return true;
     }
 
@@ -196,7 +225,7 @@ namespace penetrator::materials
            yield_function(stress) <= tolerance * n_phi_ && stress[0] <= cutoff_ + tolerance;
   }
 
-  ReturnType MohrCoulombReturn::return_map(std::array<double, 3> &stress) const
+  ReturnType MohrCoulombReturn::return_map(std::array<double, 3> &stress, PrincipalJacobian *jacobian) const
   {
     // Round-off of the stresses involved: the scale at which a sextant
     // boundary or the surface counts as reached.
@@ -206,8 +235,12 @@ namespace penetrator::materials
     if (f <= tolerance * n_phi_)
       {
         if (!cutoff_below_apex_ || stress[0] <= cutoff_ + tolerance)
-          return ReturnType::elastic;
-        return return_with_tension_cutoff(stress);
+          {
+            if (jacobian != nullptr)
+              *jacobian = identity_jacobian();
+            return ReturnType::elastic;
+          }
+        return return_with_tension_cutoff(stress, jacobian);
       }
 
     const std::array<double, 3> trial = stress;
@@ -220,7 +253,17 @@ namespace penetrator::materials
     const bool left_through_compression_side = on_main_plane[0] < on_main_plane[1];
     const bool left_through_extension_side = on_main_plane[1] < on_main_plane[2];
     if (!left_through_compression_side && !left_through_extension_side)
-      stress = on_main_plane;
+      {
+        stress = on_main_plane;
+        if (jacobian != nullptr)
+          {
+            *jacobian = identity_jacobian();
+            const Vector3 normal = {{n_phi_, 0.0, -1.0}};
+            for (unsigned int i = 0; i < 3; ++i)
+              for (unsigned int j = 0; j < 3; ++j)
+                (*jacobian)[i][j] -= main_plane_corrector_[i] * normal[j] * main_plane_inverse_modulus_;
+          }
+      }
     else
       {
         // Along an edge the return is at apex + t * direction; t <= 0 is beyond the apex.
@@ -229,6 +272,8 @@ namespace penetrator::materials
         if (left_through_compression_side && t_compression > 0.0)
           {
             type = ReturnType::compression_edge;
+            if (jacobian != nullptr)
+              *jacobian = line_jacobian(compression_edge_direction_, compression_edge_locator_);
             stress = {{apex_ + t_compression * compression_edge_direction_[0],
                        apex_ + t_compression * compression_edge_direction_[1],
                        apex_ + t_compression * compression_edge_direction_[2]}};
@@ -236,6 +281,8 @@ namespace penetrator::materials
         else if (left_through_extension_side && t_extension > 0.0)
           {
             type = ReturnType::extension_edge;
+            if (jacobian != nullptr)
+              *jacobian = line_jacobian(extension_edge_direction_, extension_edge_locator_);
             stress = {{apex_ + t_extension * extension_edge_direction_[0],
                        apex_ + t_extension * extension_edge_direction_[1],
                        apex_ + t_extension * extension_edge_direction_[2]}};
@@ -243,6 +290,8 @@ namespace penetrator::materials
         else
           {
             type = ReturnType::apex;
+            if (jacobian != nullptr)
+              *jacobian = PrincipalJacobian{};
             stress = {{apex_, apex_, apex_}};
           }
       }
@@ -250,12 +299,13 @@ namespace penetrator::materials
     if (cutoff_below_apex_ && stress[0] > cutoff_ + tolerance)
       {
         stress = trial;
-        return return_with_tension_cutoff(stress);
+        return return_with_tension_cutoff(stress, jacobian);
       }
     return type;
   }
 
-  ReturnType MohrCoulombReturn::return_with_tension_cutoff(std::array<double, 3> &stress) const
+  ReturnType MohrCoulombReturn::return_with_tension_cutoff(std::array<double, 3> &stress,
+                                                           PrincipalJacobian *jacobian) const
   {
     const double tolerance =
         1e-12 * (std::abs(stress[0]) + std::abs(stress[1]) + std::abs(stress[2]) + cohesion_term_);
@@ -272,7 +322,7 @@ namespace penetrator::materials
     for (unsigned int set = 0; set < 3; ++set)
       {
         std::array<double, 3> candidate = trial;
-        if (return_to_planes(plane_sets[set], plane_counts[set], tolerance, candidate) &&
+        if (return_to_planes(plane_sets[set], plane_counts[set], tolerance, candidate, jacobian) &&
             is_admissible(candidate, tolerance))
           {
             stress = candidate;
@@ -283,7 +333,10 @@ namespace penetrator::materials
           }
       }
 
-    // Vertices: the principal stress the shear plane leaves at sigma_1 = T.
+    // Vertices do not move with the trial stress.
+    if (jacobian != nullptr)
+      *jacobian = PrincipalJacobian{};
+    // The principal stress the shear plane leaves at sigma_1 = T.
     const double minor_at_cutoff = n_phi_ * cutoff_ - cohesion_term_;
     const Vector3 extension_corner = {{cutoff_, minor_at_cutoff, minor_at_cutoff}};
     const Vector3 extension_correctors[3] = {main_plane_corrector_, stress_from_strain({{n_psi_, -1.0, 0.0}}),

@@ -63,11 +63,17 @@ namespace penetrator::materials
     /** Validates the parameters (see validate()). */
     explicit MohrCoulombReturn(const MohrCoulombParameters &parameters);
 
+    /** d(returned principal stress i) / d(trial principal stress j). */
+    using PrincipalJacobian = std::array<std::array<double, 3>, 3>;
+
     /**
      * Maps the sorted trial principal stresses in Pa to the admissible set in
-     * place (the result is sorted too) and says where they went.
+     * place (the result is sorted too) and says where they went. If jacobian
+     * is given, it receives the derivative of the map at the trial stress,
+     * which the consistent tangent is built from.
      */
-    ReturnType return_map(std::array<double, 3> &principal_stress) const;
+    ReturnType return_map(std::array<double, 3> &principal_stress,
+                          PrincipalJacobian *jacobian = nullptr) const;
 
     /** The Mohr–Coulomb yield function f (in Pa) of sorted principal stresses. */
     double yield_function(const std::array<double, 3> &principal_stress) const
@@ -101,7 +107,8 @@ namespace penetrator::materials
     double tension_cutoff() const { return cutoff_; }
 
   private:
-    ReturnType return_with_tension_cutoff(std::array<double, 3> &principal_stress) const;
+    ReturnType return_with_tension_cutoff(std::array<double, 3> &principal_stress,
+                                          PrincipalJacobian *jacobian) const;
 
     bool is_admissible(const std::array<double, 3> &principal_stress, double tolerance) const;
 

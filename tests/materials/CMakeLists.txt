@@ -33,3 +33,10 @@ add_gtest(test_mohr_coulomb_update
   DEPENDS
     materials GTest::gtest_main
   LABELS unit)
+
+add_gtest(test_consistent_tangent
+  SOURCES
+    test_consistent_tangent.cc
+  DEPENDS
+    materials GTest::gtest_main
+  LABELS unit)
