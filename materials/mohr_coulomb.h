@@ -17,8 +17,11 @@
  * increment over the step, taken with respect to the MIDPOINT configuration
  * x^{n+1/2} = (x^n + x^{n+1}) / 2, as a 3x3 tensor (for the axisymmetric
  * solver [[d du_r/dr, d du_r/dz, 0], [d du_z/dr, d du_z/dz, 0], [0, 0, du_r/r]]
- * on the axes (r, z, theta)). midpoint_increment_gradient() in
- * objective_rotation.h builds it from F_old and F_new.
+ * on the axes (r, z, theta), u_r / r with r of the same configuration).
+ * objective_rotation.h builds it from F_old and F_new
+ * (midpoint_increment_gradient) or, exactly, from the gradient taken on the
+ * end-of-step configuration where an explicit solver evaluates its forces
+ * (midpoint_gradient_from_end) or on the start one.
  * Why the midpoint: with it, the Hughes–Winget rotation used for the Jaumann
  * rate is exactly the rotation of a rigid-body motion of any angle below 180
  * degrees, and the strain increment sym(grad Delta u) is the midpoint-rule

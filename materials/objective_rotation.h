@@ -45,4 +45,17 @@ namespace penetrator::materials
    */
   dealii::Tensor<2, 3> midpoint_increment_gradient(const dealii::Tensor<2, 3> &deformation_gradient_old,
                                                    const dealii::Tensor<2, 3> &deformation_gradient_new);
+
+  /**
+   * The same from grad(Delta u) taken on the configuration at the START of
+   * the step (x^n): h_mid = h_start (I + h_start / 2)^{-1}, exact.
+   */
+  dealii::Tensor<2, 3> midpoint_gradient_from_start(const dealii::Tensor<2, 3> &increment_gradient_on_start);
+
+  /**
+   * The same from grad(Delta u) taken on the configuration at the END of the
+   * step (x^{n+1}, where an explicit solver evaluates its forces):
+   * h_mid = h_end (I - h_end / 2)^{-1}, exact.
+   */
+  dealii::Tensor<2, 3> midpoint_gradient_from_end(const dealii::Tensor<2, 3> &increment_gradient_on_end);
 } // namespace penetrator::materials

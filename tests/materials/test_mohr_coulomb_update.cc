@@ -200,6 +200,29 @@ namespace
         EXPECT_NEAR(r[i][j], q[i][j], 1e-15);
   }
 
+  // Oracle: the definitions h_x = (F_new - F_old) F_x^{-1} for x = start,
+  // end and midpoint, evaluated directly for a general (stretching, shearing
+  // and rotating) step; the conversions must agree to round-off (1e-14 on
+  // gradients of order 0.1).
+  TEST(MohrCoulombUpdate, GradientConversionsToMidpoint)
+  {
+    Tensor<2, 3> f_old;
+    Tensor<2, 3> f_new;
+    for (unsigned int i = 0; i < 3; ++i)
+      for (unsigned int j = 0; j < 3; ++j)
+        {
+          f_old[i][j] = (i == j ? 1.0 : 0.0) + 0.05 * std::sin(1.0 + i + 3.0 * j);
+          f_new[i][j] = f_old[i][j] + 0.08 * std::cos(2.0 * i - j);
+        }
+    const Tensor<2, 3> increment = f_new - f_old;
+    const Tensor<2, 3> on_start = increment * dealii::invert(f_old);
+    const Tensor<2, 3> on_end = increment * dealii::invert(f_new);
+    const Tensor<2, 3> on_midpoint = midpoint_increment_gradient(f_old, f_new);
+    EXPECT_LT((midpoint_gradient_from_start(on_start) - on_midpoint).norm(), 1e-14);
+    EXPECT_LT((midpoint_gradient_from_end(on_end) - on_midpoint).norm(), 1e-14);
+    EXPECT_GT((on_end - on_midpoint).norm(), 1e-3) << "the test needs configurations that differ";
+  }
+
   /** Loads the state with vertical compression and lateral expansion until it yields; gives the increment. */
   Tensor<2, 3> load_to_failure(const MohrCoulomb &soil, const bool three_dimensional,
                                MaterialPointState &state)
