@@ -2,6 +2,7 @@
 // the stress update, for every return type, on both the axisymmetric and
 // the 3D path.
 
+#include "material_test_support.h"
 #include "materials/material_point_state.h"
 #include "materials/mohr_coulomb.h"
 #include "materials/mohr_coulomb_parameters.h"
@@ -19,46 +20,14 @@ namespace
   using namespace penetrator::materials;
   using dealii::SymmetricTensor;
   using dealii::Tensor;
-  using Vector3 = std::array<double, 3>;
-
-  constexpr double degree = M_PI / 180.0;
-
-  Vector3 potential_gradient(const double n_psi, const unsigned int major, const unsigned int minor)
-  {
-    Vector3 g = {{0.0, 0.0, 0.0}};
-    g[major] = n_psi;
-    g[minor] = -1.0;
-    return g;
-  }
-
-  Vector3 unit(const unsigned int i)
-  {
-    Vector3 e = {{0.0, 0.0, 0.0}};
-    e[i] = 1.0;
-    return e;
-  }
-
-  /** A rotation by angle about an axis (Rodrigues' formula). */
-  Tensor<2, 3> rotation(Tensor<1, 3> axis, const double angle)
-  {
-    axis /= axis.norm();
-    Tensor<2, 3> cross;
-    cross[0][1] = -axis[2];
-    cross[0][2] = axis[1];
-    cross[1][0] = axis[2];
-    cross[1][2] = -axis[0];
-    cross[2][0] = -axis[1];
-    cross[2][1] = axis[0];
-    return dealii::unit_symmetric_tensor<3>() + std::sin(angle) * cross +
-           (1.0 - std::cos(angle)) * cross * cross;
-  }
+  using namespace penetrator::materials::test_support;
 
   /** A trial stress for the given principal point plus plastic strains (multiplier, direction). */
   struct TrialCase
   {
     ReturnType expected;
     Vector3 point;
-    std::vector<std::pair<double, Vector3>> flow;
+    PlasticFlow flow;
   };
 
   /**
@@ -126,18 +95,13 @@ namespace
   {
     for (const bool with_cutoff : {false, true})
       {
-        MohrCoulombParameters p;
-        p.youngs_modulus = 20.0e6;
-        p.poissons_ratio = 0.3;
-        p.cohesion = 8.0e3;
-        p.friction_angle = 40.0 * degree;
-        p.dilatancy_angle = 10.0 * degree;
+        MohrCoulombParameters p = soil_with_angles(40.0, 10.0);
         if (with_cutoff)
           p.tension_cutoff = 0.3 * apex_stress(p);
         const MohrCoulomb soil(p);
         const MohrCoulombReturn &principal_return = soil.principal_return();
-        const double n_phi = (1.0 + std::sin(p.friction_angle)) / (1.0 - std::sin(p.friction_angle));
-        const double n_psi = (1.0 + std::sin(p.dilatancy_angle)) / (1.0 - std::sin(p.dilatancy_angle));
+        const double n_phi = flow_number(p.friction_angle);
+        const double n_psi = flow_number(p.dilatancy_angle);
         const double cohesion_term = 2.0 * p.cohesion * std::sqrt(n_phi);
         const double apex = principal_return.apex_stress();
         const double cutoff = principal_return.tension_cutoff();
@@ -158,16 +122,17 @@ namespace
                                          {{2.0e-3, g_a}, {1.0e-3, g_c}}}};
         if (with_cutoff)
           {
-            cases.push_back({ReturnType::tension_plane, {{cutoff, -5.0e3, -10.0e3}}, {{1.0e-3, unit(0)}}});
+            cases.push_back(
+                {ReturnType::tension_plane, {{cutoff, -5.0e3, -10.0e3}}, {{1.0e-3, unit_vector(0)}}});
             cases.push_back({ReturnType::tension_edge,
                              {{cutoff, cutoff, -5.0e3}},
-                             {{2.0e-3, unit(0)}, {1.0e-3, unit(1)}}});
+                             {{2.0e-3, unit_vector(0)}, {1.0e-3, unit_vector(1)}}});
             cases.push_back({ReturnType::shear_tension_edge,
                              {{cutoff, 0.5 * (cutoff + minor_at_cutoff), minor_at_cutoff}},
-                             {{1.0e-3, unit(0)}, {1.0e-3, g_a}}});
+                             {{1.0e-3, unit_vector(0)}, {1.0e-3, g_a}}});
             cases.push_back({ReturnType::shear_tension_extension_corner,
                              {{cutoff, minor_at_cutoff, minor_at_cutoff}},
-                             {{1.0e-3, unit(0)}, {2.0e-3, g_a}, {1.0e-3, g_c}}});
+                             {{1.0e-3, unit_vector(0)}, {2.0e-3, g_a}, {1.0e-3, g_c}}});
           }
         else
           cases.push_back(
@@ -183,13 +148,7 @@ namespace
         hoop_axis[2] = 1.0;
         for (const TrialCase &c : cases)
           {
-            Vector3 trial = c.point;
-            for (const auto &[multiplier, gradient] : c.flow)
-              {
-                const Vector3 correction = principal_return.stress_from_strain(gradient);
-                for (unsigned int i = 0; i < 3; ++i)
-                  trial[i] += multiplier * correction[i];
-              }
+            const Vector3 trial = trial_from_flow(principal_return, c.point, c.flow);
             SCOPED_TRACE(std::string(to_string(c.expected)) + (with_cutoff ? " with cut-off" : ""));
             {
               SCOPED_TRACE("3D path");

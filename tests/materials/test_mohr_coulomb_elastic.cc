@@ -1,5 +1,6 @@
 // Elastic part of the Mohr–Coulomb update and the parameter validation.
 
+#include "material_test_support.h"
 #include "materials/material_point_state.h"
 #include "materials/mohr_coulomb.h"
 
@@ -11,17 +12,7 @@
 namespace
 {
   using namespace penetrator::materials;
-
-  MohrCoulombParameters reference_soil()
-  {
-    MohrCoulombParameters p;
-    p.youngs_modulus = 20.0e6;
-    p.poissons_ratio = 0.3;
-    p.cohesion = 8.0e3;
-    p.friction_angle = 45.0 * M_PI / 180.0;
-    p.dilatancy_angle = 15.0 * M_PI / 180.0;
-    return p;
-  }
+  using namespace penetrator::materials::test_support;
 
   // Oracle: Hooke's law sigma = lambda tr(eps) I + 2 mu eps with lambda, mu
   // computed here from E and nu; the tolerance is round-off of a few

@@ -1,6 +1,7 @@
 // Bad soil input is rejected with a message naming the parameter-file entry,
 // the value with its unit and the allowed range.
 
+#include "material_test_support.h"
 #include "materials/mohr_coulomb.h"
 #include "materials/mohr_coulomb_parameters.h"
 
@@ -17,19 +18,8 @@ namespace
   using penetrator::materials::MohrCoulomb;
   using penetrator::materials::MohrCoulombParameters;
   using penetrator::materials::validate;
-
-  constexpr double degree = M_PI / 180.0;
-
-  MohrCoulombParameters reference_soil()
-  {
-    MohrCoulombParameters p;
-    p.youngs_modulus = 20.0e6;
-    p.poissons_ratio = 0.3;
-    p.cohesion = 8.0e3;
-    p.friction_angle = 45.0 * degree;
-    p.dilatancy_angle = 15.0 * degree;
-    return p;
-  }
+  using penetrator::materials::test_support::degree;
+  using penetrator::materials::test_support::reference_soil;
 
   /** The message validate() throws for the soil after change, or "" if it accepts it. */
   std::string message_for(const std::function<void(MohrCoulombParameters &)> &change)

@@ -4,12 +4,14 @@
 // flow rule (non-associated flow).
 
 #include "closest_point_projection.h"
+#include "material_test_support.h"
 #include "materials/mohr_coulomb_parameters.h"
 #include "materials/mohr_coulomb_return.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <gtest/gtest.h>
 #include <random>
 #include <set>
@@ -18,25 +20,7 @@
 namespace
 {
   using namespace penetrator::materials;
-  using Vector3 = std::array<double, 3>;
-
-  constexpr double degree = M_PI / 180.0;
-
-  MohrCoulombParameters soil(const double friction_angle_deg, const double dilatancy_angle_deg)
-  {
-    MohrCoulombParameters p;
-    p.youngs_modulus = 20.0e6;
-    p.poissons_ratio = 0.3;
-    p.cohesion = 8.0e3;
-    p.friction_angle = friction_angle_deg * degree;
-    p.dilatancy_angle = dilatancy_angle_deg * degree;
-    return p;
-  }
-
-  double flow_number(const double angle)
-  {
-    return (1.0 + std::sin(angle)) / (1.0 - std::sin(angle));
-  }
+  using namespace penetrator::materials::test_support;
 
   Vector3 plus(const Vector3 &a, const Vector3 &b)
   {
@@ -57,22 +41,6 @@ namespace
   double norm(const Vector3 &a)
   {
     return std::sqrt(dot(a, a));
-  }
-
-  /** Gradient of the plastic potential N_psi s_major - s_minor of one ordering. */
-  Vector3 potential_gradient(const double n_psi, const unsigned int major, const unsigned int minor)
-  {
-    Vector3 g = {{0.0, 0.0, 0.0}};
-    g[major] = n_psi;
-    g[minor] = -1.0;
-    return g;
-  }
-
-  Vector3 unit(const unsigned int i)
-  {
-    Vector3 e = {{0.0, 0.0, 0.0}};
-    e[i] = 1.0;
-    return e;
   }
 
   /**
@@ -161,6 +129,124 @@ namespace
         EXPECT_GE(c, -1e-9 * norm(plastic_strain));
     }
 
+    /**
+     * Checks that the trial stress built from a point of a feature and the
+     * plastic flow of that feature returns to the point, with the given type,
+     * and gives the trial.
+     */
+    Vector3 expect_return_to(const Vector3 &point, const PlasticFlow &flow, const ReturnType expected) const
+    {
+      const Vector3 trial = trial_from_flow(*model, point, flow);
+      Vector3 stress = trial;
+      EXPECT_EQ(returned(stress), expected) << to_string(expected);
+      // Tolerance: round-off of stresses of 1e5 Pa.
+      expect_equal(stress, point, 1e-8);
+      return trial;
+    }
+
+    /**
+     * Returns n trial stresses with principal values drawn uniformly from
+     * [lowest, highest] (sorted), passes each with its result and type to
+     * check, and gives the set of types that occurred.
+     */
+    std::set<ReturnType>
+    for_random_trials(const unsigned int seed, const double lowest, const double highest,
+                      const unsigned int n,
+                      const std::function<void(const Vector3 &, const Vector3 &, ReturnType)> &check) const
+    {
+      std::mt19937 generator(seed);
+      std::uniform_real_distribution<double> component(lowest, highest);
+      std::set<ReturnType> seen;
+      for (unsigned int sample = 0; sample < n; ++sample)
+        {
+          Vector3 trial = {{component(generator), component(generator), component(generator)}};
+          std::sort(trial.begin(), trial.end(), std::greater<double>());
+          Vector3 stress = trial;
+          const ReturnType type = returned(stress);
+          seen.insert(type);
+          SCOPED_TRACE(to_string(type));
+          check(trial, stress, type);
+        }
+      return seen;
+    }
+
+    /** Fails for each of the types that is not in seen. */
+    static void expect_all_occurred(const std::set<ReturnType> &seen, const std::vector<ReturnType> &types)
+    {
+      for (const ReturnType type : types)
+        EXPECT_TRUE(seen.count(type)) << to_string(type) << " never occurred";
+    }
+
+    /**
+     * The flow rule of the return that gave stress from trial: its plastic
+     * strain lies in the cone of the gradients of the potentials active at
+     * the returned point (g_a and the neighbouring shear potentials, and the
+     * associated unit normals e_i of the cut-off planes).
+     */
+    void expect_flow_rule(const Vector3 &trial, const Vector3 &stress, const ReturnType type) const
+    {
+      SCOPED_TRACE(to_string(type));
+      const Vector3 g_a = potential_gradient(n_psi, 0, 2);
+      const Vector3 g_b = potential_gradient(n_psi, 1, 2);
+      const Vector3 g_c = potential_gradient(n_psi, 0, 1);
+      switch (type)
+        {
+        case ReturnType::elastic:
+          expect_equal(stress, trial, 0.0);
+          break;
+        case ReturnType::main_plane:
+          expect_flow_along(trial, stress, {g_a});
+          break;
+        case ReturnType::compression_edge:
+          EXPECT_NEAR(stress[0], stress[1], 1e-8);
+          expect_flow_along(trial, stress, {g_a, g_b});
+          break;
+        case ReturnType::extension_edge:
+          EXPECT_NEAR(stress[1], stress[2], 1e-8);
+          expect_flow_along(trial, stress, {g_a, g_c});
+          break;
+        case ReturnType::apex:
+          expect_equal(stress, {{model->apex_stress(), model->apex_stress(), model->apex_stress()}}, 1e-9);
+          break;
+        case ReturnType::tension_plane:
+          expect_flow_along(trial, stress, {unit_vector(0)});
+          break;
+        case ReturnType::tension_edge:
+          expect_flow_along(trial, stress, {unit_vector(0), unit_vector(1)});
+          break;
+        case ReturnType::tension_corner:
+          expect_flow_along(trial, stress, {unit_vector(0), unit_vector(1), unit_vector(2)});
+          break;
+        case ReturnType::shear_tension_edge:
+          expect_flow_along(trial, stress, {g_a, unit_vector(0)});
+          break;
+        case ReturnType::shear_tension_extension_corner:
+          expect_flow_along(trial, stress, {g_a, g_c, unit_vector(0)});
+          break;
+        case ReturnType::shear_tension_compression_corner:
+          {
+            // Four generators in three dimensions: some three of them must do.
+            const std::vector<Vector3> all = {g_a, g_b, unit_vector(0), unit_vector(1)};
+            const Vector3 plastic_strain = model->strain_from_stress(minus(trial, stress));
+            bool found = false;
+            for (unsigned int skip = 0; skip < 4 && !found; ++skip)
+              {
+                std::vector<Vector3> three;
+                for (unsigned int k = 0; k < 4; ++k)
+                  if (k != skip)
+                    three.push_back(all[k]);
+                std::vector<double> coefficients;
+                const double residual = least_squares_residual(three, plastic_strain, coefficients);
+                found = residual <= 1e-9 * norm(plastic_strain) &&
+                        *std::min_element(coefficients.begin(), coefficients.end()) >=
+                            -1e-9 * norm(plastic_strain);
+              }
+            EXPECT_TRUE(found);
+            break;
+          }
+        }
+    }
+
     Vector3 closest_point(const Vector3 &trial) const
     {
       const oracles::ClosestPointProblem problem = {model->lame_lambda(), model->shear_modulus(), n_phi,
@@ -180,76 +266,63 @@ namespace
   // that point; the plastic strain is then parallel to g_a = (N_psi, 0, -1).
   TEST_F(ReturnMappingTest, MainPlane)
   {
-    set_up(soil(45.0, 15.0));
+    set_up(reference_soil());
     const Vector3 on_surface = {{(-100.0e3 + cohesion_term) / n_phi, -50.0e3, -100.0e3}};
     ASSERT_NEAR(model->yield_function(on_surface), 0.0, 1e-9);
-    const Vector3 g = potential_gradient(n_psi, 0, 2);
-    const Vector3 trial = plus(on_surface, times(1.0e-3, corrector(g)));
-    Vector3 stress = trial;
-    EXPECT_EQ(returned(stress), ReturnType::main_plane);
-    // Tolerance: round-off of stresses of 1e5 Pa.
-    expect_equal(stress, on_surface, 1e-8);
-    expect_flow_along(trial, stress, {g});
+    const Vector3 g_a = potential_gradient(n_psi, 0, 2);
+    const Vector3 trial = expect_return_to(on_surface, {{1.0e-3, g_a}}, ReturnType::main_plane);
+    expect_flow_along(trial, on_surface, {g_a});
   }
 
-  // Oracle: construction on the triaxial-compression edge sigma_1 = sigma_2:
-  // a point of the edge plus positive multiples of the correctors of the two
-  // planes meeting there; the plastic strain lies in their cone.
-  TEST_F(ReturnMappingTest, CompressionEdge)
+  // Oracle: construction on the two edges, triaxial compression
+  // (sigma_1 = sigma_2) and extension (sigma_2 = sigma_3): a point of the
+  // edge plus positive multiples of the correctors of the two planes meeting
+  // there must return to that point, with the plastic strain in their cone.
+  TEST_F(ReturnMappingTest, Edges)
   {
-    set_up(soil(45.0, 15.0));
-    const double apex = model->apex_stress();
+    set_up(reference_soil());
     const double t = 20.0e3;
-    const Vector3 on_edge = {{apex - t, apex - t, apex - n_phi * t}};
-    ASSERT_NEAR(model->yield_function(on_edge), 0.0, 1e-9);
-    const Vector3 g_a = potential_gradient(n_psi, 0, 2);
-    const Vector3 g_b = potential_gradient(n_psi, 1, 2);
-    const Vector3 trial = plus(on_edge, plus(times(2.0e-3, corrector(g_a)), times(1.0e-3, corrector(g_b))));
-    Vector3 stress = trial;
-    EXPECT_EQ(returned(stress), ReturnType::compression_edge);
-    expect_equal(stress, on_edge, 1e-8);
-    expect_flow_along(trial, stress, {g_a, g_b});
-  }
-
-  // Oracle: construction on the triaxial-extension edge sigma_2 = sigma_3.
-  TEST_F(ReturnMappingTest, ExtensionEdge)
-  {
-    set_up(soil(45.0, 15.0));
     const double apex = model->apex_stress();
-    const double t = 20.0e3;
-    const Vector3 on_edge = {{apex - t, apex - n_phi * t, apex - n_phi * t}};
-    ASSERT_NEAR(model->yield_function(on_edge), 0.0, 1e-9);
     const Vector3 g_a = potential_gradient(n_psi, 0, 2);
-    const Vector3 g_c = potential_gradient(n_psi, 0, 1);
-    const Vector3 trial = plus(on_edge, plus(times(2.0e-3, corrector(g_a)), times(1.0e-3, corrector(g_c))));
-    Vector3 stress = trial;
-    EXPECT_EQ(returned(stress), ReturnType::extension_edge);
-    expect_equal(stress, on_edge, 1e-8);
-    expect_flow_along(trial, stress, {g_a, g_c});
+    const struct
+    {
+      ReturnType type;
+      Vector3 on_edge;
+      Vector3 second_gradient;
+    } edges[2] = {{ReturnType::compression_edge,
+                   {{apex - t, apex - t, apex - n_phi * t}},
+                   potential_gradient(n_psi, 1, 2)},
+                  {ReturnType::extension_edge,
+                   {{apex - t, apex - n_phi * t, apex - n_phi * t}},
+                   potential_gradient(n_psi, 0, 1)}};
+    for (const auto &edge : edges)
+      {
+        ASSERT_NEAR(model->yield_function(edge.on_edge), 0.0, 1e-9);
+        const Vector3 trial =
+            expect_return_to(edge.on_edge, {{2.0e-3, g_a}, {1.0e-3, edge.second_gradient}}, edge.type);
+        expect_flow_along(trial, edge.on_edge, {g_a, edge.second_gradient});
+      }
   }
 
   // Oracle: construction at the apex: the apex plus a positive combination of
   // the correctors of all six planes, weighted towards a sorted trial.
   TEST_F(ReturnMappingTest, Apex)
   {
-    set_up(soil(45.0, 15.0));
+    set_up(reference_soil());
     const Vector3 apex = {{model->apex_stress(), model->apex_stress(), model->apex_stress()}};
-    Vector3 trial = apex;
-    Vector3 plastic_strain = {{0.0, 0.0, 0.0}};
+    PlasticFlow flow;
     const double weights[3][3] = {{0.0, 3.0e-3, 4.0e-3}, {2.0e-3, 0.0, 3.0e-3}, {1.0e-3, 2.0e-3, 0.0}};
+    Vector3 plastic_strain = {{0.0, 0.0, 0.0}};
     for (unsigned int major = 0; major < 3; ++major)
       for (unsigned int minor = 0; minor < 3; ++minor)
         if (major != minor)
           {
-            const Vector3 g = potential_gradient(n_psi, major, minor);
-            plastic_strain = plus(plastic_strain, times(weights[major][minor], g));
+            flow.emplace_back(weights[major][minor], potential_gradient(n_psi, major, minor));
+            plastic_strain = plus(plastic_strain, times(weights[major][minor], flow.back().second));
           }
-    trial = plus(trial, corrector(plastic_strain));
-    Vector3 stress = trial;
-    EXPECT_EQ(returned(stress), ReturnType::apex);
-    expect_equal(stress, apex, 1e-8);
+    const Vector3 trial = expect_return_to(apex, flow, ReturnType::apex);
     // The plastic strain is the constructed combination of the six potential gradients.
-    const Vector3 computed = model->strain_from_stress(minus(trial, stress));
+    const Vector3 computed = model->strain_from_stress(minus(trial, apex));
     for (unsigned int i = 0; i < 3; ++i)
       EXPECT_NEAR(computed[i], plastic_strain[i], 1e-12);
   }
@@ -260,24 +333,15 @@ namespace
   // stresses are drawn so that all four return types occur, each checked.
   TEST_F(ReturnMappingTest, AssociatedEqualsClosestPointProjection)
   {
-    set_up(soil(30.0, 30.0));
-    std::mt19937 generator(42);
-    std::uniform_real_distribution<double> component(-150.0e3, 50.0e3);
-    std::array<unsigned int, 5> count = {{0, 0, 0, 0, 0}};
-    for (unsigned int sample = 0; sample < 400; ++sample)
-      {
-        Vector3 trial = {{component(generator), component(generator), component(generator)}};
-        std::sort(trial.begin(), trial.end(), std::greater<double>());
-        Vector3 stress = trial;
-        const ReturnType type = returned(stress);
-        ASSERT_LE(static_cast<unsigned int>(type), 4u);
-        ++count[static_cast<unsigned int>(type)];
-        // Dykstra stops when a sweep moves less than 1e-10 Pa; its linear
-        // convergence leaves an error well below 1e-4 Pa on stresses of 1e5 Pa.
-        expect_equal(stress, closest_point(trial), 1e-4);
-      }
-    for (unsigned int type = 0; type < 5; ++type)
-      EXPECT_GT(count[type], 0u) << to_string(static_cast<ReturnType>(type)) << " never occurred";
+    set_up(soil_with_angles(30.0, 30.0));
+    const std::set<ReturnType> seen = for_random_trials(
+        42, -150.0e3, 50.0e3, 400, [this](const Vector3 &trial, const Vector3 &stress, ReturnType) {
+          // Dykstra stops when a sweep moves less than 1e-10 Pa; its linear
+          // convergence leaves an error well below 1e-4 Pa on stresses of 1e5 Pa.
+          expect_equal(stress, closest_point(trial), 1e-4);
+        });
+    expect_all_occurred(seen, {ReturnType::elastic, ReturnType::main_plane, ReturnType::compression_edge,
+                               ReturnType::extension_edge, ReturnType::apex});
   }
 
   // Oracle: the flow rule. For random trial stresses with non-associated flow
@@ -285,43 +349,15 @@ namespace
   // potential gradients of the planes active at the returned point.
   TEST_F(ReturnMappingTest, NonAssociatedFlowFollowsPotentialGradients)
   {
-    set_up(soil(40.0, 10.0));
-    std::mt19937 generator(7);
-    std::uniform_real_distribution<double> component(-150.0e3, 50.0e3);
-    std::array<unsigned int, 5> count = {{0, 0, 0, 0, 0}};
-    for (unsigned int sample = 0; sample < 400; ++sample)
-      {
-        Vector3 trial = {{component(generator), component(generator), component(generator)}};
-        std::sort(trial.begin(), trial.end(), std::greater<double>());
-        Vector3 stress = trial;
-        const ReturnType type = returned(stress);
-        ++count[std::min(static_cast<unsigned int>(type), 4u)];
-        const Vector3 g_a = potential_gradient(n_psi, 0, 2);
-        switch (type)
-          {
-          case ReturnType::elastic:
-            expect_equal(stress, trial, 0.0);
-            break;
-          case ReturnType::main_plane:
-            expect_flow_along(trial, stress, {g_a});
-            break;
-          case ReturnType::compression_edge:
-            EXPECT_NEAR(stress[0], stress[1], 1e-8);
-            expect_flow_along(trial, stress, {g_a, potential_gradient(n_psi, 1, 2)});
-            break;
-          case ReturnType::extension_edge:
-            EXPECT_NEAR(stress[1], stress[2], 1e-8);
-            expect_flow_along(trial, stress, {g_a, potential_gradient(n_psi, 0, 1)});
-            break;
-          case ReturnType::apex:
-            expect_equal(stress, {{model->apex_stress(), model->apex_stress(), model->apex_stress()}}, 1e-9);
-            break;
-          default:
-            ADD_FAILURE() << "tension return without a tension cut-off below the apex: " << to_string(type);
-          }
-      }
-    for (unsigned int type = 0; type < 5; ++type)
-      EXPECT_GT(count[type], 0u) << to_string(static_cast<ReturnType>(type)) << " never occurred";
+    set_up(soil_with_angles(40.0, 10.0));
+    const std::set<ReturnType> seen = for_random_trials(
+        7, -150.0e3, 50.0e3, 400, [this](const Vector3 &trial, const Vector3 &stress, ReturnType type) {
+          EXPECT_LE(static_cast<unsigned int>(type), 4u)
+              << "a cut-off return without a cut-off below the apex";
+          expect_flow_rule(trial, stress, type);
+        });
+    expect_all_occurred(seen, {ReturnType::elastic, ReturnType::main_plane, ReturnType::compression_edge,
+                               ReturnType::extension_edge, ReturnType::apex});
   }
 
   // Oracle: with the cut-off below the apex (associated, so the closest
@@ -330,7 +366,7 @@ namespace
   // agrees with both the construction and Dykstra's projection.
   TEST_F(ReturnMappingTest, TensionCutOffFeatures)
   {
-    MohrCoulombParameters parameters = soil(30.0, 30.0);
+    MohrCoulombParameters parameters = soil_with_angles(30.0, 30.0);
     parameters.tension_cutoff = 0.3 * apex_stress(parameters);
     set_up(parameters);
     const double cutoff = model->tension_cutoff();
@@ -343,34 +379,31 @@ namespace
     {
       ReturnType type;
       Vector3 target;
-      std::vector<std::pair<double, Vector3>> flow;
+      PlasticFlow flow;
     };
     const std::vector<Case> cases = {
-        {ReturnType::tension_plane, {{cutoff, -5.0e3, -10.0e3}}, {{1.0e-3, unit(0)}}},
-        {ReturnType::tension_edge, {{cutoff, cutoff, -5.0e3}}, {{2.0e-3, unit(0)}, {1.0e-3, unit(1)}}},
+        {ReturnType::tension_plane, {{cutoff, -5.0e3, -10.0e3}}, {{1.0e-3, unit_vector(0)}}},
+        {ReturnType::tension_edge,
+         {{cutoff, cutoff, -5.0e3}},
+         {{2.0e-3, unit_vector(0)}, {1.0e-3, unit_vector(1)}}},
         {ReturnType::tension_corner,
          {{cutoff, cutoff, cutoff}},
-         {{3.0e-3, unit(0)}, {2.0e-3, unit(1)}, {1.0e-3, unit(2)}}},
+         {{3.0e-3, unit_vector(0)}, {2.0e-3, unit_vector(1)}, {1.0e-3, unit_vector(2)}}},
         {ReturnType::shear_tension_edge,
          {{cutoff, 0.5 * (cutoff + minor_at_cutoff), minor_at_cutoff}},
-         {{1.0e-3, unit(0)}, {1.0e-3, g_a}}},
+         {{1.0e-3, unit_vector(0)}, {1.0e-3, g_a}}},
         {ReturnType::shear_tension_compression_corner,
          {{cutoff, cutoff, minor_at_cutoff}},
-         {{2.0e-3, unit(0)}, {1.0e-3, unit(1)}, {2.0e-3, g_a}, {1.0e-3, g_b}}},
+         {{2.0e-3, unit_vector(0)}, {1.0e-3, unit_vector(1)}, {2.0e-3, g_a}, {1.0e-3, g_b}}},
         {ReturnType::shear_tension_extension_corner,
          {{cutoff, minor_at_cutoff, minor_at_cutoff}},
-         {{1.0e-3, unit(0)}, {2.0e-3, g_a}, {1.0e-3, g_c}}}};
+         {{1.0e-3, unit_vector(0)}, {2.0e-3, g_a}, {1.0e-3, g_c}}}};
     for (const Case &c : cases)
       {
         SCOPED_TRACE(to_string(c.type));
-        Vector3 trial = c.target;
-        for (const auto &[multiplier, gradient] : c.flow)
-          trial = plus(trial, times(multiplier, corrector(gradient)));
-        Vector3 stress = trial;
-        EXPECT_EQ(returned(stress), c.type);
-        expect_equal(stress, c.target, 1e-8);
+        const Vector3 trial = expect_return_to(c.target, c.flow, c.type);
         // Tolerance: see AssociatedEqualsClosestPointProjection.
-        expect_equal(stress, closest_point(trial), 1e-4);
+        expect_equal(c.target, closest_point(trial), 1e-4);
       }
   }
 
@@ -379,20 +412,16 @@ namespace
   // closest admissible point.
   TEST_F(ReturnMappingTest, TensionCutOffEqualsClosestPointProjection)
   {
-    MohrCoulombParameters parameters = soil(30.0, 30.0);
+    MohrCoulombParameters parameters = soil_with_angles(30.0, 30.0);
     parameters.tension_cutoff = 0.3 * apex_stress(parameters);
     set_up(parameters);
-    std::mt19937 generator(3);
-    std::uniform_real_distribution<double> component(-60.0e3, 60.0e3);
-    for (unsigned int sample = 0; sample < 400; ++sample)
-      {
-        Vector3 trial = {{component(generator), component(generator), component(generator)}};
-        std::sort(trial.begin(), trial.end(), std::greater<double>());
-        Vector3 stress = trial;
-        const ReturnType type = returned(stress);
-        SCOPED_TRACE(to_string(type));
-        expect_equal(stress, closest_point(trial), 1e-4);
-      }
+    const std::set<ReturnType> seen = for_random_trials(
+        3, -60.0e3, 60.0e3, 400, [this](const Vector3 &trial, const Vector3 &stress, ReturnType) {
+          // Tolerance: see AssociatedEqualsClosestPointProjection.
+          expect_equal(stress, closest_point(trial), 1e-4);
+        });
+    expect_all_occurred(seen,
+                        {ReturnType::main_plane, ReturnType::tension_plane, ReturnType::shear_tension_edge});
   }
 
   // Oracle: symmetry. Trial stresses with two or three exactly equal
@@ -401,7 +430,7 @@ namespace
   // effect (continuity of the closest-point map), and equal values stay equal.
   TEST_F(ReturnMappingTest, EqualPrincipalValues)
   {
-    set_up(soil(45.0, 15.0));
+    set_up(soil_with_angles(45.0, 15.0));
     const std::vector<Vector3> trials = {{{-10.0e3, -10.0e3, -120.0e3}}, {{-10.0e3, -120.0e3, -120.0e3}},
                                          {{30.0e3, 30.0e3, 30.0e3}},     {{-30.0e3, -30.0e3, -30.0e3}},
                                          {{20.0e3, 20.0e3, -5.0e3}},     {{20.0e3, -5.0e3, -5.0e3}}};
@@ -430,7 +459,7 @@ namespace
   // would be the surface itself).
   TEST_F(ReturnMappingTest, InscribedConeFilterIsSufficient)
   {
-    MohrCoulombParameters parameters = soil(45.0, 15.0);
+    MohrCoulombParameters parameters = soil_with_angles(45.0, 15.0);
     parameters.tension_cutoff = 0.5 * apex_stress(parameters);
     set_up(parameters);
     std::mt19937 generator(11);
@@ -457,89 +486,23 @@ namespace
     EXPECT_LT(n_accepted, n_admissible);
   }
 
-  // Oracle: the flow rule with non-associated shear and the cut-off below the
-  // apex. Each return's plastic strain increment must lie in the cone of the
-  // gradients of the potentials active at the returned point: g_a and the
-  // neighbouring shear potentials, and the unit normals e_i of the cut-off
-  // planes (associated).
+  // Oracle: the flow rule (expect_flow_rule) with non-associated shear and
+  // the cut-off below the apex, for random trial stresses that reach every
+  // cut-off feature.
   TEST_F(ReturnMappingTest, NonAssociatedFlowWithTensionCutOff)
   {
-    MohrCoulombParameters parameters = soil(40.0, 10.0);
+    MohrCoulombParameters parameters = soil_with_angles(40.0, 10.0);
     parameters.tension_cutoff = 0.4 * apex_stress(parameters);
     set_up(parameters);
-    const Vector3 g_a = potential_gradient(n_psi, 0, 2);
-    const Vector3 g_b = potential_gradient(n_psi, 1, 2);
-    const Vector3 g_c = potential_gradient(n_psi, 0, 1);
-    std::mt19937 generator(5);
-    std::uniform_real_distribution<double> component(-60.0e3, 60.0e3);
-    std::set<ReturnType> seen;
-    for (unsigned int sample = 0; sample < 2000; ++sample)
-      {
-        Vector3 trial = {{component(generator), component(generator), component(generator)}};
-        std::sort(trial.begin(), trial.end(), std::greater<double>());
-        Vector3 stress = trial;
-        const ReturnType type = returned(stress);
-        seen.insert(type);
-        SCOPED_TRACE(to_string(type));
-        switch (type)
-          {
-          case ReturnType::elastic:
-            expect_equal(stress, trial, 0.0);
-            break;
-          case ReturnType::main_plane:
-            expect_flow_along(trial, stress, {g_a});
-            break;
-          case ReturnType::compression_edge:
-            expect_flow_along(trial, stress, {g_a, g_b});
-            break;
-          case ReturnType::extension_edge:
-            expect_flow_along(trial, stress, {g_a, g_c});
-            break;
-          case ReturnType::tension_plane:
-            expect_flow_along(trial, stress, {unit(0)});
-            break;
-          case ReturnType::tension_edge:
-            expect_flow_along(trial, stress, {unit(0), unit(1)});
-            break;
-          case ReturnType::tension_corner:
-            expect_flow_along(trial, stress, {unit(0), unit(1), unit(2)});
-            break;
-          case ReturnType::shear_tension_edge:
-            expect_flow_along(trial, stress, {g_a, unit(0)});
-            break;
-          case ReturnType::shear_tension_extension_corner:
-            expect_flow_along(trial, stress, {g_a, g_c, unit(0)});
-            break;
-          case ReturnType::shear_tension_compression_corner:
-            {
-              // Four generators in three dimensions: some three of them must do.
-              const std::vector<Vector3> all = {g_a, g_b, unit(0), unit(1)};
-              bool found = false;
-              for (unsigned int skip = 0; skip < 4 && !found; ++skip)
-                {
-                  std::vector<Vector3> three;
-                  for (unsigned int k = 0; k < 4; ++k)
-                    if (k != skip)
-                      three.push_back(all[k]);
-                  std::vector<double> coefficients;
-                  const Vector3 plastic_strain = model->strain_from_stress(minus(trial, stress));
-                  const double residual = least_squares_residual(three, plastic_strain, coefficients);
-                  found = residual <= 1e-9 * norm(plastic_strain) &&
-                          *std::min_element(coefficients.begin(), coefficients.end()) >=
-                              -1e-9 * norm(plastic_strain);
-                }
-              EXPECT_TRUE(found);
-              break;
-            }
-          case ReturnType::apex:
-            ADD_FAILURE() << "the apex lies beyond the cut-off";
-          }
-      }
-    // Each cut-off feature must have been exercised by the sample.
-    for (const ReturnType type :
-         {ReturnType::tension_plane, ReturnType::tension_edge, ReturnType::tension_corner,
-          ReturnType::shear_tension_edge, ReturnType::shear_tension_compression_corner,
-          ReturnType::shear_tension_extension_corner, ReturnType::main_plane})
-      EXPECT_TRUE(seen.count(type)) << to_string(type) << " never occurred";
+    const std::set<ReturnType> seen = for_random_trials(
+        5, -60.0e3, 60.0e3, 2000, [this](const Vector3 &trial, const Vector3 &stress, ReturnType type) {
+          EXPECT_NE(type, ReturnType::apex) << "the apex lies beyond the cut-off";
+          expect_flow_rule(trial, stress, type);
+        });
+    expect_all_occurred(seen, {ReturnType::main_plane, ReturnType::tension_plane, ReturnType::tension_edge,
+                               ReturnType::tension_corner, ReturnType::shear_tension_edge,
+                               ReturnType::shear_tension_compression_corner,
+                               ReturnType::shear_tension_extension_corner});
   }
+
 } // namespace

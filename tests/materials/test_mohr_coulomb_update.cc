@@ -1,6 +1,7 @@
 // The full stress update: objective rotation, elastic trial, spectral
 // decomposition and return, on the axisymmetric and the 3D path.
 
+#include "material_test_support.h"
 #include "materials/material_point_state.h"
 #include "materials/mohr_coulomb.h"
 #include "materials/objective_rotation.h"
@@ -14,45 +15,9 @@
 namespace
 {
   using namespace penetrator::materials;
+  using namespace penetrator::materials::test_support;
   using dealii::SymmetricTensor;
   using dealii::Tensor;
-
-  constexpr double degree = M_PI / 180.0;
-
-  MohrCoulombParameters reference_soil()
-  {
-    MohrCoulombParameters p;
-    p.youngs_modulus = 20.0e6;
-    p.poissons_ratio = 0.3;
-    p.cohesion = 8.0e3;
-    p.friction_angle = 45.0 * degree;
-    p.dilatancy_angle = 15.0 * degree;
-    return p;
-  }
-
-  /** Rotation by angle about a unit axis (Rodrigues' formula). */
-  Tensor<2, 3> rotation(const Tensor<1, 3> &axis, const double angle)
-  {
-    Tensor<2, 3> cross;
-    cross[0][1] = -axis[2];
-    cross[0][2] = axis[1];
-    cross[1][0] = axis[2];
-    cross[1][2] = -axis[0];
-    cross[2][0] = -axis[1];
-    cross[2][1] = axis[0];
-    return dealii::unit_symmetric_tensor<3>() + std::sin(angle) * cross +
-           (1.0 - std::cos(angle)) * cross * cross;
-  }
-
-  SymmetricTensor<2, 3> rotated(const SymmetricTensor<2, 3> &s, const Tensor<2, 3> &q)
-  {
-    return dealii::symmetrize(Tensor<2, 3>(q * Tensor<2, 3>(s) * dealii::transpose(q)));
-  }
-
-  Tensor<2, 3> rotated(const Tensor<2, 3> &t, const Tensor<2, 3> &q)
-  {
-    return q * t * dealii::transpose(q);
-  }
 
   /** A general stress well inside the surface of the reference soil. */
   SymmetricTensor<2, 3> inner_stress()
@@ -300,7 +265,8 @@ namespace
         h[0][1] = 0.4e-4 * std::sin(0.03 * step);
         h[1][0] = -0.2e-4;
         const StressUpdateResult planar_result = soil.update(h, planar);
-        const StressUpdateResult general_result = soil.update(rotated(h, q), general);
+        const StressUpdateResult general_result =
+            soil.update(Tensor<2, 3>(q * h * dealii::transpose(q)), general);
         EXPECT_EQ(planar_result.return_type, general_result.return_type) << "step " << step;
         EXPECT_NEAR(planar_result.plastic_dissipation, general_result.plastic_dissipation,
                     1e-9 * std::abs(planar_result.plastic_dissipation) + 1e-12);

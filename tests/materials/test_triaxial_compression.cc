@@ -1,6 +1,7 @@
 // Drained triaxial compression of one material point with the single-point
 // driver: axial strain prescribed, radial and hoop stress held.
 
+#include "material_test_support.h"
 #include "materials/material_point_state.h"
 #include "materials/mohr_coulomb.h"
 #include "materials/single_point_driver.h"
@@ -11,8 +12,7 @@
 namespace
 {
   using namespace penetrator::materials;
-
-  constexpr double degree = M_PI / 180.0;
+  using penetrator::materials::test_support::degree;
 
   struct TriaxialCase
   {
