@@ -34,8 +34,11 @@ namespace penetrator::materials
       return stress[0][2] == 0.0 && stress[1][2] == 0.0;
     }
 
-    /** Sorted principal values when axis 2 is principal: the in-plane pair from a 2x2 problem and the hoop
-     * value. */
+    /**
+     * Sorted principal values when axis 2 is principal: the in-plane pair
+     * from a 2x2 problem and the hoop value. radius receives the radius of
+     * the in-plane Mohr circle, which planar_principal_directions() reuses.
+     */
     std::array<double, 3> planar_principal_values(const dealii::SymmetricTensor<2, 3> &stress, double &radius)
     {
       const double mean = 0.5 * (stress[0][0] + stress[1][1]);
@@ -55,16 +58,20 @@ namespace penetrator::materials
     std::array<dealii::Tensor<1, 3>, 3>
     planar_principal_directions(const dealii::SymmetricTensor<2, 3> &stress, const double radius)
     {
-      // The major in-plane direction at angle theta, from cos 2 theta and sin 2 theta.
-      double cos_2theta = 1.0;
-      double sin_2theta = 0.0;
+      // The major in-plane eigenvector is (hd + radius, s01) or, equivalently,
+      // (s01, radius - hd) with hd = (s00 - s11) / 2; taking the one without
+      // cancellation keeps it accurate when the major axis is near either axis.
+      const double half_difference = 0.5 * (stress[0][0] - stress[1][1]);
+      double cos_theta = 1.0;
+      double sin_theta = 0.0;
       if (radius > 0.0)
         {
-          cos_2theta = 0.5 * (stress[0][0] - stress[1][1]) / radius;
-          sin_2theta = stress[0][1] / radius;
+          const double x = half_difference >= 0.0 ? half_difference + radius : stress[0][1];
+          const double y = half_difference >= 0.0 ? stress[0][1] : radius - half_difference;
+          const double length = std::sqrt(x * x + y * y);
+          cos_theta = x / length;
+          sin_theta = y / length;
         }
-      const double cos_theta = std::sqrt(std::max(0.0, 0.5 * (1.0 + cos_2theta)));
-      const double sin_theta = std::copysign(std::sqrt(std::max(0.0, 0.5 * (1.0 - cos_2theta))), sin_2theta);
       dealii::Tensor<1, 3> major;
       major[0] = cos_theta;
       major[1] = sin_theta;

@@ -29,7 +29,7 @@ namespace penetrator::materials
       return dot(a, cross(b, c));
     }
 
-    /** The kind of plastic multiplier a feature of the surface contributes. */
+    /** A plane of the admissible set that is active in a return. */
     struct ActivePlane
     {
       /** Gradient of the yield function of the plane. */
@@ -355,6 +355,8 @@ namespace penetrator::materials
         stress = compression_corner;
         return ReturnType::shear_tension_compression_corner;
       }
+    // What is left beyond the cut-off returns to its corner, whose three
+    // correctors D e_i span every direction of excess tension.
     stress = {{cutoff_, cutoff_, cutoff_}};
     return ReturnType::tension_corner;
   }

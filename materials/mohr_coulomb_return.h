@@ -48,8 +48,9 @@ namespace penetrator::materials
    * the plastic potential g = N_psi sigma_1 - sigma_3 with the dilatancy angle
    * psi, and the cut-off t = sigma_1 - T (associated).
    *
-   * The four Mohr–Coulomb returns are chosen by the geometric criteria of
-   * Clausen, Damkilde and Andersen (2006): a return to the main plane is
+   * The four Mohr–Coulomb returns are chosen by geometric criteria in the
+   * manner of Clausen, Damkilde and Andersen's return for linear yield
+   * planes in principal stress space: a return to the main plane is
    * accepted if it stays in the sextant; otherwise the side it left through
    * selects the compression or the extension edge, and a return that would
    * pass beyond the apex along the edge goes to the apex. Below the apex a

@@ -18,6 +18,7 @@ namespace penetrator::materials
   class SinglePointDriver
   {
   public:
+    /** soil must outlive the driver. */
     SinglePointDriver(const MohrCoulomb &soil, const MaterialPointState &initial_state);
 
     /** One strain-controlled step with grad(Delta u) on the midpoint configuration. */
