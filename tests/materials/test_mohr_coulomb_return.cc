@@ -132,7 +132,8 @@ namespace
     /**
      * Checks that the trial stress built from a point of a feature and the
      * plastic flow of that feature returns to the point, with the given type,
-     * and gives the trial.
+     * and, for associated flow, that Dykstra's projection agrees; gives the
+     * trial.
      */
     Vector3 expect_return_to(const Vector3 &point, const PlasticFlow &flow, const ReturnType expected) const
     {
@@ -141,6 +142,10 @@ namespace
       EXPECT_EQ(returned(stress), expected) << to_string(expected);
       // Tolerance: round-off of stresses of 1e5 Pa.
       expect_equal(stress, point, 1e-8);
+      // With associated flow the return is also the closest point in the
+      // energy norm; tolerance: see AssociatedEqualsClosestPointProjection.
+      if (p.dilatancy_angle == p.friction_angle)
+        expect_equal(closest_point(trial), point, 1e-4);
       return trial;
     }
 
@@ -247,6 +252,12 @@ namespace
         }
     }
 
+    /** The reference soil (non-associated) and the same with associated flow. */
+    static std::vector<MohrCoulombParameters> both_flow_rules()
+    {
+      return {reference_soil(), soil_with_angles(45.0, 45.0)};
+    }
+
     Vector3 closest_point(const Vector3 &trial) const
     {
       const oracles::ClosestPointProblem problem = {model->lame_lambda(), model->shear_modulus(), n_phi,
@@ -261,17 +272,22 @@ namespace
     double cohesion_term = 0.0;
   };
 
-  // Oracle: the construction. A point on the main plane, away from the edges,
-  // plus a positive multiple of the main-plane corrector D g_a must return to
-  // that point; the plastic strain is then parallel to g_a = (N_psi, 0, -1).
+  // Oracles: the construction, and Dykstra's projection for associated flow
+  // (as in every constructed case below). A point on the main plane, away
+  // from the edges, plus a positive multiple of the main-plane corrector D g_a
+  // must return to that point; the plastic strain is then parallel to
+  // g_a = (N_psi, 0, -1).
   TEST_F(ReturnMappingTest, MainPlane)
   {
-    set_up(reference_soil());
-    const Vector3 on_surface = {{(-100.0e3 + cohesion_term) / n_phi, -50.0e3, -100.0e3}};
-    ASSERT_NEAR(model->yield_function(on_surface), 0.0, 1e-9);
-    const Vector3 g_a = potential_gradient(n_psi, 0, 2);
-    const Vector3 trial = expect_return_to(on_surface, {{1.0e-3, g_a}}, ReturnType::main_plane);
-    expect_flow_along(trial, on_surface, {g_a});
+    for (const MohrCoulombParameters &parameters : both_flow_rules())
+      {
+        set_up(parameters);
+        const Vector3 on_surface = {{(-100.0e3 + cohesion_term) / n_phi, -50.0e3, -100.0e3}};
+        ASSERT_NEAR(model->yield_function(on_surface), 0.0, 1e-9);
+        const Vector3 g_a = potential_gradient(n_psi, 0, 2);
+        const Vector3 trial = expect_return_to(on_surface, {{1.0e-3, g_a}}, ReturnType::main_plane);
+        expect_flow_along(trial, on_surface, {g_a});
+      }
   }
 
   // Oracle: construction on the two edges, triaxial compression
@@ -280,27 +296,30 @@ namespace
   // there must return to that point, with the plastic strain in their cone.
   TEST_F(ReturnMappingTest, Edges)
   {
-    set_up(reference_soil());
-    const double t = 20.0e3;
-    const double apex = model->apex_stress();
-    const Vector3 g_a = potential_gradient(n_psi, 0, 2);
-    const struct
-    {
-      ReturnType type;
-      Vector3 on_edge;
-      Vector3 second_gradient;
-    } edges[2] = {{ReturnType::compression_edge,
-                   {{apex - t, apex - t, apex - n_phi * t}},
-                   potential_gradient(n_psi, 1, 2)},
-                  {ReturnType::extension_edge,
-                   {{apex - t, apex - n_phi * t, apex - n_phi * t}},
-                   potential_gradient(n_psi, 0, 1)}};
-    for (const auto &edge : edges)
+    for (const MohrCoulombParameters &parameters : both_flow_rules())
       {
-        ASSERT_NEAR(model->yield_function(edge.on_edge), 0.0, 1e-9);
-        const Vector3 trial =
-            expect_return_to(edge.on_edge, {{2.0e-3, g_a}, {1.0e-3, edge.second_gradient}}, edge.type);
-        expect_flow_along(trial, edge.on_edge, {g_a, edge.second_gradient});
+        set_up(parameters);
+        const double t = 20.0e3;
+        const double apex = model->apex_stress();
+        const Vector3 g_a = potential_gradient(n_psi, 0, 2);
+        const struct
+        {
+          ReturnType type;
+          Vector3 on_edge;
+          Vector3 second_gradient;
+        } edges[2] = {{ReturnType::compression_edge,
+                       {{apex - t, apex - t, apex - n_phi * t}},
+                       potential_gradient(n_psi, 1, 2)},
+                      {ReturnType::extension_edge,
+                       {{apex - t, apex - n_phi * t, apex - n_phi * t}},
+                       potential_gradient(n_psi, 0, 1)}};
+        for (const auto &edge : edges)
+          {
+            ASSERT_NEAR(model->yield_function(edge.on_edge), 0.0, 1e-9);
+            const Vector3 trial =
+                expect_return_to(edge.on_edge, {{2.0e-3, g_a}, {1.0e-3, edge.second_gradient}}, edge.type);
+            expect_flow_along(trial, edge.on_edge, {g_a, edge.second_gradient});
+          }
       }
   }
 
@@ -308,23 +327,26 @@ namespace
   // the correctors of all six planes, weighted towards a sorted trial.
   TEST_F(ReturnMappingTest, Apex)
   {
-    set_up(reference_soil());
-    const Vector3 apex = {{model->apex_stress(), model->apex_stress(), model->apex_stress()}};
-    PlasticFlow flow;
-    const double weights[3][3] = {{0.0, 3.0e-3, 4.0e-3}, {2.0e-3, 0.0, 3.0e-3}, {1.0e-3, 2.0e-3, 0.0}};
-    Vector3 plastic_strain = {{0.0, 0.0, 0.0}};
-    for (unsigned int major = 0; major < 3; ++major)
-      for (unsigned int minor = 0; minor < 3; ++minor)
-        if (major != minor)
-          {
-            flow.emplace_back(weights[major][minor], potential_gradient(n_psi, major, minor));
-            plastic_strain = plus(plastic_strain, times(weights[major][minor], flow.back().second));
-          }
-    const Vector3 trial = expect_return_to(apex, flow, ReturnType::apex);
-    // The plastic strain is the constructed combination of the six potential gradients.
-    const Vector3 computed = model->strain_from_stress(minus(trial, apex));
-    for (unsigned int i = 0; i < 3; ++i)
-      EXPECT_NEAR(computed[i], plastic_strain[i], 1e-12);
+    for (const MohrCoulombParameters &parameters : both_flow_rules())
+      {
+        set_up(parameters);
+        const Vector3 apex = {{model->apex_stress(), model->apex_stress(), model->apex_stress()}};
+        PlasticFlow flow;
+        const double weights[3][3] = {{0.0, 3.0e-3, 4.0e-3}, {2.0e-3, 0.0, 3.0e-3}, {1.0e-3, 2.0e-3, 0.0}};
+        Vector3 plastic_strain = {{0.0, 0.0, 0.0}};
+        for (unsigned int major = 0; major < 3; ++major)
+          for (unsigned int minor = 0; minor < 3; ++minor)
+            if (major != minor)
+              {
+                flow.emplace_back(weights[major][minor], potential_gradient(n_psi, major, minor));
+                plastic_strain = plus(plastic_strain, times(weights[major][minor], flow.back().second));
+              }
+        const Vector3 trial = expect_return_to(apex, flow, ReturnType::apex);
+        // The plastic strain is the constructed combination of the six potential gradients.
+        const Vector3 computed = model->strain_from_stress(minus(trial, apex));
+        for (unsigned int i = 0; i < 3; ++i)
+          EXPECT_NEAR(computed[i], plastic_strain[i], 1e-12);
+      }
   }
 
   // Oracle: with associated flow the return is the closest admissible point in
@@ -401,9 +423,7 @@ namespace
     for (const Case &c : cases)
       {
         SCOPED_TRACE(to_string(c.type));
-        const Vector3 trial = expect_return_to(c.target, c.flow, c.type);
-        // Tolerance: see AssociatedEqualsClosestPointProjection.
-        expect_equal(c.target, closest_point(trial), 1e-4);
+        expect_return_to(c.target, c.flow, c.type);
       }
   }
 
