@@ -11,14 +11,17 @@ namespace penetrator::materials
   {
     constexpr double degrees_per_radian = 180.0 / 3.14159265358979323846;
 
-    /** unit is empty for a dimensionless parameter. */
+    /** unit is empty for a dimensionless parameter; note, if any, explains the range. */
     [[noreturn]] void throw_out_of_range(const std::string &entry, const double value,
-                                         const std::string &unit, const std::string &range)
+                                         const std::string &unit, const std::string &range,
+                                         const std::string &note = "")
     {
       const std::string unit_suffix = unit.empty() ? "" : " " + unit;
       std::ostringstream message;
       message << entry << " = " << value << unit_suffix << " is outside the allowed range " << range
               << unit_suffix;
+      if (!note.empty())
+        message << " (" << note << ')';
       throw std::invalid_argument(message.str());
     }
   } // namespace
@@ -38,7 +41,7 @@ namespace penetrator::materials
   void validate(const MohrCoulombParameters &parameters)
   {
     // The negated comparisons also reject NaN.
-    if (!(parameters.youngs_modulus > 0.0))
+    if (!(parameters.youngs_modulus > 0.0 && std::isfinite(parameters.youngs_modulus)))
       throw_out_of_range("Soil/Young's modulus", parameters.youngs_modulus, "Pa", "(0, inf)");
     if (!(parameters.poissons_ratio > -1.0 && parameters.poissons_ratio < 0.5))
       throw_out_of_range("Soil/Poisson's ratio", parameters.poissons_ratio, "", "(-1, 0.5)");
@@ -52,9 +55,9 @@ namespace penetrator::materials
     if (!(parameters.dilatancy_angle >= 0.0 && parameters.dilatancy_angle <= parameters.friction_angle))
       {
         std::ostringstream range;
-        range << "[0, " << friction_angle_degrees << "] (at most Soil/Friction angle)";
+        range << "[0, " << friction_angle_degrees << "]";
         throw_out_of_range("Soil/Dilatancy angle", parameters.dilatancy_angle * degrees_per_radian, "deg",
-                           range.str());
+                           range.str(), "at most Soil/Friction angle");
       }
 
     if (parameters.tension_cutoff != MohrCoulombParameters::tension_cutoff_at_apex)
@@ -65,8 +68,9 @@ namespace penetrator::materials
         if (!(parameters.tension_cutoff >= 0.0 && parameters.tension_cutoff <= apex + round_off_allowance))
           {
             std::ostringstream range;
-            range << "[0, " << apex << "] (the apex stress Soil/Cohesion * cot(Soil/Friction angle))";
-            throw_out_of_range("Soil/Tension cut-off", parameters.tension_cutoff, "Pa", range.str());
+            range << "[0, " << apex << "]";
+            throw_out_of_range("Soil/Tension cut-off", parameters.tension_cutoff, "Pa", range.str(),
+                               "at most the apex stress Soil/Cohesion * cot(Soil/Friction angle)");
           }
       }
   }
