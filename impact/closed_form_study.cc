@@ -101,8 +101,8 @@ namespace penetrator::impact
     const auto &penetrator = parameters.penetrator;
     const auto &soil = parameters.soil;
     const geometry::ConcaveArcNose nose(penetrator.shell_radius, penetrator.caliber_radius_head);
-    const ClosedFormSoil closed_form_soil{soil.density * parameters.gravity, soil.cohesion,
-                                          soil.friction_angle, soil.interface_friction_angle};
+    const ClosedFormSoil closed_form_soil{soil.density * parameters.gravity, soil.mohr_coulomb.cohesion,
+                                          soil.mohr_coulomb.friction_angle, soil.interface_friction_angle};
     return ClosedFormPenetrationModel(nose, penetrator.total_length - nose.length(), penetrator.mass,
                                       parameters.impacts.include_weight ? parameters.gravity : 0.0,
                                       closed_form_soil);
@@ -135,7 +135,7 @@ namespace penetrator::impact
         << "  shell length L = total length - l   = " << model_.shell_length() * 1e3 << " mm\n"
         << "  Kp = " << model_.passive_coefficient() << ", Nq = " << model_.bearing_factor_nq()
         << ", Nc = " << model_.bearing_factor_nc() << " (friction angle "
-        << parameters_.soil.friction_angle * 180 / M_PI << " deg)\n"
+        << parameters_.soil.mohr_coulomb.friction_angle * 180 / M_PI << " deg)\n"
         << "  static sinkage D_s                  = " << model_.static_sinkage() * 1e3 << " mm\n"
         << "  initial depth D_0                   = " << records_.front().depth * 1e3 << " mm\n"
         << "  depth after " << impacts.number_of_impacts << " impacts of " << impacts.impact_energy

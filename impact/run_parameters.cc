@@ -181,27 +181,27 @@ namespace penetrator::impact
       const std::string s = "Soil";
       SoilParameters p;
       p.density = get_checked(prm, s, "Density", "kg/m^3", positive());
-      p.cohesion = get_checked(prm, s, "Cohesion", "Pa", non_negative());
-      p.friction_angle = get_checked(prm, s, "Friction angle", "deg", {0.0, false, 90.0, false}, degree);
       p.interface_friction_angle =
           get_checked(prm, s, "Interface friction angle", "deg", {0.0, true, 90.0, false}, degree);
-      p.youngs_modulus = get_checked(prm, s, "Young's modulus", "Pa", positive());
-      p.poissons_ratio = get_checked(prm, s, "Poisson's ratio", "", {-1.0, false, 0.5, false});
-      p.dilatancy_angle =
-          get_checked(prm, s, "Dilatancy angle", "deg", {0.0, true, p.friction_angle / degree, true}, degree);
 
+      // The Mohr-Coulomb constants are checked by the material model itself.
+      auto &mc = p.mohr_coulomb;
+      mc.youngs_modulus = prm.get_double("Young's modulus");
+      mc.poissons_ratio = prm.get_double("Poisson's ratio");
+      mc.cohesion = prm.get_double("Cohesion");
+      mc.friction_angle = prm.get_double("Friction angle") * degree;
+      mc.dilatancy_angle = prm.get_double("Dilatancy angle") * degree;
       const std::string cutoff = prm.get("Tension cut-off");
-      if (cutoff != "apex")
+      if (cutoff == "apex")
+        mc.tension_cutoff = materials::MohrCoulombParameters::tension_cutoff_at_apex;
+      else
         {
           std::istringstream stream(cutoff);
-          double value = 0.0;
-          if (!(stream >> value) || !(stream >> std::ws).eof())
+          if (!(stream >> mc.tension_cutoff) || !(stream >> std::ws).eof())
             throw std::invalid_argument("Soil/Tension cut-off = '" + cutoff +
                                         "' is neither 'apex' nor a number in Pa");
-          const double apex = p.cohesion / std::tan(p.friction_angle);
-          check_parameter_range("Soil/Tension cut-off", value, "Pa", {0.0, true, apex, true});
-          p.tension_cutoff = value;
         }
+      materials::validate(mc);
       return p;
     }
 

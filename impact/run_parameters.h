@@ -1,6 +1,7 @@
 #pragma once
 
-#include <optional>
+#include "materials/mohr_coulomb_parameters.h"
+
 #include <string>
 #include <vector>
 
@@ -23,14 +24,9 @@ namespace penetrator::impact
   /** The regolith (subsection Soil). SI units, angles in rad. */
   struct SoilParameters
   {
-    double density;                       ///< rho, kg/m^3
-    double cohesion;                      ///< c, Pa
-    double friction_angle;                ///< phi, rad
-    double interface_friction_angle;      ///< delta, rad
-    double youngs_modulus;                ///< E, Pa
-    double poissons_ratio;                ///< nu
-    double dilatancy_angle;               ///< rad
-    std::optional<double> tension_cutoff; ///< Pa; empty: at the apex c cot(phi)
+    double density;                                ///< rho, kg/m^3
+    double interface_friction_angle;               ///< delta, rad
+    materials::MohrCoulombParameters mohr_coulomb; ///< E, nu, c, phi, dilatancy, tension cut-off
   };
 
   /** The hammer blows (subsection Impacts). */
