@@ -1,3 +1,27 @@
+# gmsh's C++ API (Debian: libgmsh-dev) builds every mesh of the project.
+find_path(GMSH_INCLUDE_DIR gmsh.h)
+find_library(GMSH_LIBRARY gmsh)
+if(NOT GMSH_INCLUDE_DIR OR NOT GMSH_LIBRARY)
+  message(FATAL_ERROR
+    "The gmsh C++ API (gmsh.h and libgmsh) was not found. On Debian install it with\n"
+    "  apt-get install libgmsh-dev\n"
+    "or set GMSH_INCLUDE_DIR and GMSH_LIBRARY.")
+endif()
+
 add_project_library(geometry
   SOURCES
-    concave_arc_nose.cc)
+    concave_arc_nose.cc
+    gmsh_node_table.cc
+    gmsh_session.cc
+    parameter_check.cc
+    penetrator_surface_mesh.cc
+    rigid_surface.cc
+    soil_domain.cc
+    soil_mesh.cc
+    mesh_quality.cc)
+target_include_directories(geometry PRIVATE ${GMSH_INCLUDE_DIR})
+target_link_libraries(geometry ${GMSH_LIBRARY})
+
+add_project_executable(benchmark_rigid_surface
+  SOURCES benchmark_rigid_surface.cc
+  DEPENDS geometry)

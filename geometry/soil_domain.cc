@@ -1,0 +1,101 @@
+#include "geometry/soil_domain.h"
+
+#include "geometry/parameter_check.h"
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace penetrator::geometry
+{
+  void SoilDomain::declare_parameters(dealii::ParameterHandler &prm)
+  {
+    const SoilDomain defaults;
+    prm.enter_subsection("Soil domain");
+    prm.declare_entry("Outer radius", std::to_string(defaults.outer_radius), dealii::Patterns::Double(0.0),
+                      "Radius of the soil container, in m; > guide-rod radius.");
+    prm.declare_entry("Depth", std::to_string(defaults.depth), dealii::Patterns::Double(0.0),
+                      "Depth of the soil container below the original surface (z = 0), in m; > 0.");
+    prm.declare_entry("Guide-rod radius", std::to_string(defaults.guide_rod_radius),
+                      dealii::Patterns::Double(0.0),
+                      "Radius r0 of the rigid guide rod on the axis, in m; in [0, R) with R the "
+                      "penetrator's shell radius, 0 for none (axisymmetric runs only).");
+    prm.leave_subsection();
+  }
+
+  void SoilDomain::parse_parameters(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("Soil domain");
+    outer_radius = prm.get_double("Outer radius");
+    depth = prm.get_double("Depth");
+    guide_rod_radius = prm.get_double("Guide-rod radius");
+    prm.leave_subsection();
+  }
+
+  void SoilDomain::check(const double penetrator_shell_radius) const
+  {
+    require_in_range(guide_rod_radius >= 0.0 && guide_rod_radius < penetrator_shell_radius,
+                     "Soil domain/Guide-rod radius", guide_rod_radius, "m",
+                     range_text('[', 0.0, penetrator_shell_radius, ')', "m (below the shell radius)"));
+    require_in_range(outer_radius > guide_rod_radius, "Soil domain/Outer radius", outer_radius, "m",
+                     range_text('(', guide_rod_radius, INFINITY, ')', "m (beyond the guide rod)"));
+    require_in_range(depth > 0.0, "Soil domain/Depth", depth, "m", range_text('(', 0.0, INFINITY, ')', "m"));
+  }
+
+  void SoilMeshParameters::declare_parameters(dealii::ParameterHandler &prm)
+  {
+    const SoilMeshParameters defaults;
+    prm.enter_subsection("Mesh");
+    prm.declare_entry("Size near the axis", std::to_string(defaults.size_near_axis),
+                      dealii::Patterns::Double(0.0),
+                      "Soil cell size in the fine zone around the penetrator's path, in m; "
+                      "in (0, Size far away].");
+    prm.declare_entry("Size far away", std::to_string(defaults.size_far_away), dealii::Patterns::Double(0.0),
+                      "Soil cell size far from the path, in m; at most the domain's width and depth.");
+    prm.declare_entry("Fine zone width", std::to_string(defaults.fine_zone_width),
+                      dealii::Patterns::Double(0.0),
+                      "Radial extent of the fine zone beyond the guide rod, in m; >= 0.");
+    prm.declare_entry("Fine zone depth", std::to_string(defaults.fine_zone_depth),
+                      dealii::Patterns::Double(0.0),
+                      "Depth below the original surface down to which the fine zone reaches (the "
+                      "penetrator's path), in m; >= 0.");
+    prm.declare_entry("Grading length", std::to_string(defaults.grading_length), dealii::Patterns::Double(0.0),
+                      "Distance from the fine zone over which the size grows linearly from near to "
+                      "far, in m; > 0.");
+    prm.declare_entry("Penetrator surface mesh size", std::to_string(defaults.penetrator_surface_size),
+                      dealii::Patterns::Double(0.0),
+                      "Element size of the penetrator's surface mesh, in m; in (0, l] with l the nose "
+                      "length.");
+    prm.leave_subsection();
+  }
+
+  void SoilMeshParameters::parse_parameters(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("Mesh");
+    size_near_axis = prm.get_double("Size near the axis");
+    size_far_away = prm.get_double("Size far away");
+    fine_zone_width = prm.get_double("Fine zone width");
+    fine_zone_depth = prm.get_double("Fine zone depth");
+    grading_length = prm.get_double("Grading length");
+    penetrator_surface_size = prm.get_double("Penetrator surface mesh size");
+    prm.leave_subsection();
+  }
+
+  void SoilMeshParameters::check(const double width, const double height) const
+  {
+    const double largest = std::min(width, height);
+    require_in_range(size_far_away > 0.0 && size_far_away <= largest, "Mesh/Size far away", size_far_away, "m",
+                     range_text('(', 0.0, largest, ']', "m (the domain's smaller extent)"));
+    require_in_range(size_near_axis > 0.0 && size_near_axis <= size_far_away, "Mesh/Size near the axis",
+                     size_near_axis, "m", range_text('(', 0.0, size_far_away, ']', "m (Size far away)"));
+    require_in_range(fine_zone_width >= 0.0, "Mesh/Fine zone width", fine_zone_width, "m",
+                     range_text('[', 0.0, INFINITY, ')', "m"));
+    require_in_range(fine_zone_depth >= 0.0, "Mesh/Fine zone depth", fine_zone_depth, "m",
+                     range_text('[', 0.0, INFINITY, ')', "m"));
+    require_in_range(grading_length > 0.0, "Mesh/Grading length", grading_length, "m",
+                     range_text('(', 0.0, INFINITY, ')', "m"));
+    require_in_range(penetrator_surface_size > 0.0, "Mesh/Penetrator surface mesh size", penetrator_surface_size,
+                     "m", range_text('(', 0.0, INFINITY, ')', "m"));
+  }
+} // namespace penetrator::geometry

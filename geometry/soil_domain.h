@@ -1,0 +1,59 @@
+#pragma once
+
+namespace dealii
+{
+  class ParameterHandler;
+}
+
+namespace penetrator::geometry
+{
+  /**
+   * The soil container, subsection "Soil domain". Soil frame: the axis is the
+   * last coordinate, pointing up; the original surface is at z = 0 and the
+   * bottom at z = -depth, so a tip at depth D sits at z = -D.
+   */
+  struct SoilDomain
+  {
+    double outer_radius = 0.3;
+    double depth = 0.6;
+    /** Radius r0 of the rigid guide rod on the axis; 0 for none (2D only). */
+    double guide_rod_radius = 0.002;
+
+    static void declare_parameters(dealii::ParameterHandler &prm);
+    void parse_parameters(dealii::ParameterHandler &prm);
+
+    /**
+     * Throws std::invalid_argument naming the parameter unless
+     * 0 <= r0 < R (the penetrator's shell radius), r0 < outer radius and
+     * depth > 0.
+     */
+    void check(double penetrator_shell_radius) const;
+  };
+
+  /** Mesh sizes and grading of the soil and the penetrator, subsection "Mesh". */
+  struct SoilMeshParameters
+  {
+    /** Cell size in the fine zone around the penetrator's path, in m. */
+    double size_near_axis = 0.002;
+    /** Cell size far from the path, in m. */
+    double size_far_away = 0.03;
+    /** Radial extent of the fine zone beyond the guide rod, in m. */
+    double fine_zone_width = 0.03;
+    /** Depth below the original surface down to which the fine zone reaches, in m. */
+    double fine_zone_depth = 0.2;
+    /** Distance over which the size grows from near to far, in m. */
+    double grading_length = 0.1;
+    /** Element size of the penetrator's surface mesh, in m. */
+    double penetrator_surface_size = 0.001;
+
+    static void declare_parameters(dealii::ParameterHandler &prm);
+    void parse_parameters(dealii::ParameterHandler &prm);
+
+    /**
+     * Throws std::invalid_argument naming the parameter unless every size is
+     * positive, size near <= size far, and the far size fits into a domain of
+     * the given radial @p width and @p height.
+     */
+    void check(double width, double height) const;
+  };
+} // namespace penetrator::geometry
