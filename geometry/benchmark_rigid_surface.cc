@@ -1,5 +1,6 @@
 // Throughput of RigidSurface queries, R-tree search against visiting every
-// element (the reference it must agree with exactly), on the reference penetrator (R = 17.5 mm, psi = 2, 325 mm long).
+// element (the reference it must agree with exactly), on the reference penetrator (R = 17.5 mm, psi = 2, 325
+// mm long).
 //   build/geometry/benchmark_rigid_surface [surface mesh size in m, default 0.001]
 
 #include "geometry/rigid_surface.h"
@@ -17,8 +18,8 @@ namespace
   // Random points whose distance from the axis is drawn from [r_min, r_max]
   // (in units of R), from below the tip to above the shoulder.
   template <int dim>
-  std::vector<dealii::Point<dim>> random_points(const PenetratorShape &shape, const double r_min, const double r_max,
-                                                const unsigned int n)
+  std::vector<dealii::Point<dim>> random_points(const PenetratorShape &shape, const double r_min,
+                                                const double r_max, const unsigned int n)
   {
     std::mt19937 generator(7);
     const double R = shape.nose.shell_radius();
@@ -62,7 +63,7 @@ namespace
         {
           const double d = surface.project_by_exhaustive_search(points[i], 0.0).signed_distance;
           largest_disagreement =
-            std::max(largest_disagreement, std::abs(d - surface.project(points[i], 0.0).signed_distance));
+              std::max(largest_disagreement, std::abs(d - surface.project(points[i], 0.0).signed_distance));
         }
     });
     std::cout << dim << "D, " << where << ": " << surface.mesh().elements.size() << " elements; R-tree "

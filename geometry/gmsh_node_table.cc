@@ -1,7 +1,6 @@
 #include "geometry/gmsh_node_table.h"
 
 #include <gmsh.h>
-
 #include <stdexcept>
 
 namespace penetrator::geometry

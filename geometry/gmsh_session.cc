@@ -42,7 +42,7 @@ namespace penetrator::geometry
   } // namespace
 
   GmshSession::GmshSession(const std::string &model_name)
-    : lock_(gmsh_mutex)
+      : lock_(gmsh_mutex)
   {
     ensure_gmsh_initialised();
     gmsh::clear();

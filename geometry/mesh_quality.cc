@@ -1,9 +1,8 @@
 #include "geometry/mesh_quality.h"
 
+#include <algorithm>
 #include <deal.II/base/mpi.h>
 #include <deal.II/grid/tria.h>
-
-#include <algorithm>
 #include <limits>
 #include <ostream>
 
@@ -81,8 +80,8 @@ namespace penetrator::geometry
   std::ostream &operator<<(std::ostream &out, const MeshQuality &quality)
   {
     return out << "cells " << quality.n_cells << ", scaled Jacobian min " << quality.min_scaled_jacobian
-               << " mean " << quality.mean_scaled_jacobian << ", aspect ratio max " << quality.max_aspect_ratio
-               << " mean " << quality.mean_aspect_ratio;
+               << " mean " << quality.mean_scaled_jacobian << ", aspect ratio max "
+               << quality.max_aspect_ratio << " mean " << quality.mean_aspect_ratio;
   }
 
   template MeshQuality compute_mesh_quality(const dealii::Triangulation<2, 2> &);

@@ -12,8 +12,8 @@ namespace penetrator::geometry
     if (in_range && std::isfinite(value))
       return;
     std::ostringstream message;
-    message << name << " = " << value << (unit.empty() ? "" : " ") << unit
-            << " is outside the allowed range " << range;
+    message << name << " = " << value << (unit.empty() ? "" : " ") << unit << " is outside the allowed range "
+            << range;
     throw std::invalid_argument(message.str());
   }
 

@@ -4,9 +4,8 @@
 #include "geometry/gmsh_session.h"
 #include "geometry/parameter_check.h"
 
-#include <gmsh.h>
-
 #include <cmath>
+#include <gmsh.h>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -105,8 +104,8 @@ namespace penetrator::geometry
 
   PenetratorShape::PenetratorShape(const double shell_radius, const double caliber_radius_head,
                                    const double total_length)
-    : nose(shell_radius, caliber_radius_head)
-    , shell_length(total_length - nose.length())
+      : nose(shell_radius, caliber_radius_head)
+      , shell_length(total_length - nose.length())
   {
     require_in_range(shell_length > 0.0, "Penetrator/Total length", total_length, "m",
                      range_text('(', nose.length(), INFINITY, ')', "m (beyond the nose length)"));
@@ -129,9 +128,9 @@ namespace penetrator::geometry
     const int top_of_shell = geo::addPoint(R, top, 0.0, h);
     const int top_on_axis = geo::addPoint(0.0, top, 0.0, h);
     const std::array<std::pair<int, PenetratorPart>, 3> curves{{
-      {geo::addCircleArc(tip, centre, shoulder), PenetratorPart::nose},
-      {geo::addLine(shoulder, top_of_shell), PenetratorPart::shell},
-      {geo::addLine(top_of_shell, top_on_axis), PenetratorPart::top},
+        {geo::addCircleArc(tip, centre, shoulder), PenetratorPart::nose},
+        {geo::addLine(shoulder, top_of_shell), PenetratorPart::shell},
+        {geo::addLine(top_of_shell, top_on_axis), PenetratorPart::top},
     }};
     geo::synchronize();
     gmsh::option::setNumber("Mesh.MeshSizeMax", h);
@@ -206,7 +205,7 @@ namespace penetrator::geometry
       {
         double x_min, y_min, z_min, x_max, y_max, z_max;
         gmsh::model::getBoundingBox(2, surface.second, x_min, y_min, z_min, x_max, y_max, z_max);
-        const PenetratorPart part = z_max < l + tolerance   ? PenetratorPart::nose
+        const PenetratorPart part = z_max < l + tolerance     ? PenetratorPart::nose
                                     : z_min > top - tolerance ? PenetratorPart::top
                                                               : PenetratorPart::shell;
         std::vector<std::size_t> element_tags;
@@ -214,8 +213,8 @@ namespace penetrator::geometry
         gmsh::model::mesh::getElementsByType(2, element_tags, node_tags, surface.second);
         for (std::size_t e = 0; e < element_tags.size(); ++e)
           {
-            mesh.elements.push_back(
-              {{nodes.index(node_tags[3 * e]), nodes.index(node_tags[3 * e + 1]), nodes.index(node_tags[3 * e + 2])}});
+            mesh.elements.push_back({{nodes.index(node_tags[3 * e]), nodes.index(node_tags[3 * e + 1]),
+                                      nodes.index(node_tags[3 * e + 2])}});
             mesh.element_parts.push_back(part);
           }
       }
@@ -277,7 +276,7 @@ namespace penetrator::geometry
         {
           const auto &element = mesh.elements[e];
           const dealii::Point<3> centroid =
-            (mesh.vertices[element[0]] + mesh.vertices[element[1]] + mesh.vertices[element[2]]) / 3.0;
+              (mesh.vertices[element[0]] + mesh.vertices[element[1]] + mesh.vertices[element[2]]) / 3.0;
           const auto normal = doubled_area_normal(mesh, e);
           volume += 0.25 * (centroid[0] * normal[0] + centroid[1] * normal[1]);
         }

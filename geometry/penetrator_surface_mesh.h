@@ -2,9 +2,8 @@
 
 #include "geometry/concave_arc_nose.h"
 
-#include <deal.II/base/point.h>
-
 #include <array>
+#include <deal.II/base/point.h>
 #include <vector>
 
 namespace penetrator::geometry

@@ -1,10 +1,9 @@
 #include "geometry/rigid_surface.h"
 
-#include <deal.II/base/bounding_box.h>
-#include <deal.II/numerics/rtree.h>
-
 #include <algorithm>
 #include <cmath>
+#include <deal.II/base/bounding_box.h>
+#include <deal.II/numerics/rtree.h>
 #include <limits>
 #include <map>
 #include <stdexcept>
@@ -71,7 +70,8 @@ namespace penetrator::geometry
 
     // Closest point of triangle (a, b, c) by its Voronoi regions (vertex, edge,
     // interior), in barycentric terms.
-    Candidate<3> closest_on_triangle(const Point<3> &p, const Point<3> &a, const Point<3> &b, const Point<3> &c)
+    Candidate<3> closest_on_triangle(const Point<3> &p, const Point<3> &a, const Point<3> &b,
+                                     const Point<3> &c)
     {
       Candidate<3> candidate;
       const auto finish = [&](const Point<3> &x, const FeatureKind kind, const unsigned int local_index) {
@@ -209,8 +209,8 @@ namespace penetrator::geometry
       {
         const auto &element = mesh.elements[e];
         const Point<3> &a = mesh.vertices[element[0]];
-        element_normals[e] =
-          normalized(dealii::cross_product_3d(mesh.vertices[element[1]] - a, mesh.vertices[element[2]] - a));
+        element_normals[e] = normalized(
+            dealii::cross_product_3d(mesh.vertices[element[1]] - a, mesh.vertices[element[2]] - a));
         for (unsigned int k = 0; k < 3; ++k)
           {
             const unsigned int v = element[k];
@@ -224,14 +224,14 @@ namespace penetrator::geometry
     for (unsigned int e = 0; e < mesh.elements.size(); ++e)
       for (unsigned int k = 0; k < 3; ++k)
         edge_normals[e][k] =
-          normalized(normal_sum_of_edge[std::minmax(mesh.elements[e][k], mesh.elements[e][(k + 1) % 3])]);
+            normalized(normal_sum_of_edge[std::minmax(mesh.elements[e][k], mesh.elements[e][(k + 1) % 3])]);
     for (auto &normal : vertex_normals)
       normal = normalized(normal);
   }
 
   template <int dim>
   RigidSurface<dim>::Implementation::Implementation(PenetratorBoundaryMesh<dim> boundary_mesh)
-    : mesh(std::move(boundary_mesh))
+      : mesh(std::move(boundary_mesh))
   {
     if (mesh.elements.empty())
       throw std::invalid_argument("RigidSurface: the penetrator boundary mesh has no elements");
@@ -255,20 +255,19 @@ namespace penetrator::geometry
   {
     switch (candidate.kind)
       {
-        case FeatureKind::vertex:
-          return vertex_normals[mesh.elements[candidate.element][candidate.local_index]];
-        case FeatureKind::edge:
-          return edge_normals[candidate.element][candidate.local_index];
-        default:
-          return element_normals[candidate.element];
+      case FeatureKind::vertex:
+        return vertex_normals[mesh.elements[candidate.element][candidate.local_index]];
+      case FeatureKind::edge:
+        return edge_normals[candidate.element][candidate.local_index];
+      default:
+        return element_normals[candidate.element];
       }
   }
 
   template <int dim>
-  SurfaceProjection<dim> RigidSurface<dim>::Implementation::finish(const Candidate<dim> &candidate,
-                                                                   const Point<dim> &local_point,
-                                                                   const bool mirrored,
-                                                                   const double tip_height) const
+  SurfaceProjection<dim>
+  RigidSurface<dim>::Implementation::finish(const Candidate<dim> &candidate, const Point<dim> &local_point,
+                                            const bool mirrored, const double tip_height) const
   {
     const Tensor<1, dim> surface_normal = pseudo_normal(candidate);
     const Tensor<1, dim> offset = local_point - candidate.point;
@@ -293,8 +292,9 @@ namespace penetrator::geometry
 
   template <int dim>
   RigidSurface<dim>::RigidSurface(PenetratorBoundaryMesh<dim> mesh)
-    : implementation_(std::make_unique<Implementation>(std::move(mesh)))
-  {}
+      : implementation_(std::make_unique<Implementation>(std::move(mesh)))
+  {
+  }
 
   template <int dim>
   RigidSurface<dim>::~RigidSurface() = default;

@@ -2,10 +2,9 @@
 
 #include "geometry/parameter_check.h"
 
-#include <deal.II/base/parameter_handler.h>
-
 #include <algorithm>
 #include <cmath>
+#include <deal.II/base/parameter_handler.h>
 
 namespace penetrator::geometry
 {
@@ -60,7 +59,8 @@ namespace penetrator::geometry
                       dealii::Patterns::Double(0.0),
                       "Depth below the original surface down to which the fine zone reaches (the "
                       "penetrator's path), in m; >= 0.");
-    prm.declare_entry("Grading length", std::to_string(defaults.grading_length), dealii::Patterns::Double(0.0),
+    prm.declare_entry("Grading length", std::to_string(defaults.grading_length),
+                      dealii::Patterns::Double(0.0),
                       "Distance from the fine zone over which the size grows linearly from near to "
                       "far, in m; > 0.");
     prm.declare_entry("Penetrator surface mesh size", std::to_string(defaults.penetrator_surface_size),
@@ -85,8 +85,8 @@ namespace penetrator::geometry
   void SoilMeshParameters::check(const double width, const double height) const
   {
     const double largest = std::min(width, height);
-    require_in_range(size_far_away > 0.0 && size_far_away <= largest, "Mesh/Size far away", size_far_away, "m",
-                     range_text('(', 0.0, largest, ']', "m (the domain's smaller extent)"));
+    require_in_range(size_far_away > 0.0 && size_far_away <= largest, "Mesh/Size far away", size_far_away,
+                     "m", range_text('(', 0.0, largest, ']', "m (the domain's smaller extent)"));
     require_in_range(size_near_axis > 0.0 && size_near_axis <= size_far_away, "Mesh/Size near the axis",
                      size_near_axis, "m", range_text('(', 0.0, size_far_away, ']', "m (Size far away)"));
     require_in_range(fine_zone_width >= 0.0, "Mesh/Fine zone width", fine_zone_width, "m",
@@ -95,7 +95,7 @@ namespace penetrator::geometry
                      range_text('[', 0.0, INFINITY, ')', "m"));
     require_in_range(grading_length > 0.0, "Mesh/Grading length", grading_length, "m",
                      range_text('(', 0.0, INFINITY, ')', "m"));
-    require_in_range(penetrator_surface_size > 0.0, "Mesh/Penetrator surface mesh size", penetrator_surface_size,
-                     "m", range_text('(', 0.0, INFINITY, ')', "m"));
+    require_in_range(penetrator_surface_size > 0.0, "Mesh/Penetrator surface mesh size",
+                     penetrator_surface_size, "m", range_text('(', 0.0, INFINITY, ')', "m"));
   }
 } // namespace penetrator::geometry

@@ -4,13 +4,11 @@
 #include "geometry/gmsh_session.h"
 #include "geometry/parameter_check.h"
 
+#include <cmath>
 #include <deal.II/base/mpi.h>
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/grid/tria.h>
-
 #include <gmsh.h>
-
-#include <cmath>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -44,7 +42,8 @@ namespace penetrator::geometry
     void check_outline(const SoilOutline &outline)
     {
       if (outline.vertices.size() < 3 || outline.segment_boundary_ids.size() != outline.vertices.size())
-        throw std::invalid_argument("Soil outline: needs at least 3 vertices and one boundary id per segment");
+        throw std::invalid_argument(
+            "Soil outline: needs at least 3 vertices and one boundary id per segment");
       if (!(signed_area(outline) > 0.0))
         throw std::invalid_argument("Soil outline: the vertices must run counter-clockwise around the soil");
     }
@@ -88,12 +87,12 @@ namespace penetrator::geometry
     // remeshing path places at the old mesh's boundary vertices), with a
     // linear transition of Grading length outside the zone.
     void set_graded_size_field(const SoilMeshParameters &parameters, const double guide_rod_radius,
-                               const double extent)
+                               const double extent, const double size_factor)
     {
       namespace field = gmsh::model::mesh::field;
       const int box = field::add("Box");
-      field::setNumber(box, "VIn", parameters.size_near_axis);
-      field::setNumber(box, "VOut", parameters.size_far_away);
+      field::setNumber(box, "VIn", size_factor * parameters.size_near_axis);
+      field::setNumber(box, "VOut", size_factor * parameters.size_far_away);
       field::setNumber(box, "XMin", -extent);
       field::setNumber(box, "XMax", guide_rod_radius + parameters.fine_zone_width);
       field::setNumber(box, "YMin", -parameters.fine_zone_depth);
@@ -118,20 +117,37 @@ namespace penetrator::geometry
       return node_tags;
     }
 
+    // The size the graded field asks for at point p, as gmsh's Box field
+    // computes it: constant inside the zone, linear over the thickness.
+    double graded_size(const SoilMeshParameters &parameters, const double guide_rod_radius,
+                       const dealii::Point<2> &p)
+    {
+      const double beyond_width = std::max(0.0, p[0] - (guide_rod_radius + parameters.fine_zone_width));
+      const double below_depth = std::max(0.0, -parameters.fine_zone_depth - p[1]);
+      const double distance = std::hypot(beyond_width, below_depth);
+      return parameters.size_near_axis + (parameters.size_far_away - parameters.size_near_axis) *
+                                             std::min(1.0, distance / parameters.grading_length);
+    }
+
     void require_only(const int element_type, const int dim, const int entity_tag, const char *what)
     {
       std::vector<int> types;
       gmsh::model::mesh::getElementTypes(types, dim, entity_tag);
       for (const int type : types)
         if (type != element_type)
-          throw std::runtime_error(std::string("gmsh produced cells other than ") + what +
-                                   " in the soil mesh; its recombination failed");
+          {
+            std::ostringstream message;
+            message << "gmsh left " << element_nodes(type, entity_tag).size()
+                    << " nodes of cells of gmsh type " << type << " besides the " << what
+                    << " in the soil mesh: its recombination failed";
+            throw std::runtime_error(message.str());
+          }
     }
 
     template <std::size_t n>
-    std::vector<std::array<unsigned int, n>>
-    renumbered(const std::vector<std::size_t> &gmsh_nodes, const std::array<unsigned int, n> &dealii_from_gmsh,
-               GmshNodeTable &nodes)
+    std::vector<std::array<unsigned int, n>> renumbered(const std::vector<std::size_t> &gmsh_nodes,
+                                                        const std::array<unsigned int, n> &dealii_from_gmsh,
+                                                        GmshNodeTable &nodes)
     {
       std::vector<std::array<unsigned int, n>> result(gmsh_nodes.size() / n);
       for (std::size_t e = 0; e < result.size(); ++e)
@@ -162,17 +178,71 @@ namespace penetrator::geometry
     return outline;
   }
 
-  SoilMesh<2> mesh_soil_outline(const SoilOutline &outline, const SoilMeshParameters &mesh_parameters,
+  SoilOutline thin_outline(const SoilOutline &outline, const SoilMeshParameters &parameters,
+                           const double guide_rod_radius)
+  {
+    const std::size_t n = outline.vertices.size();
+    const auto vertex = [&](const std::size_t i) -> const dealii::Point<2> & {
+      return outline.vertices[i % n];
+    };
+    std::vector<bool> corner(n, false);
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        const std::size_t previous = (i + n - 1) % n;
+        const dealii::Tensor<1, 2> in = vertex(i) - vertex(previous);
+        const dealii::Tensor<1, 2> out = vertex(i + 1) - vertex(i);
+        corner[i] = outline.segment_boundary_ids[previous] != outline.segment_boundary_ids[i] ||
+                    in * out < std::cos(10.0 * M_PI / 180.0) * in.norm() * out.norm();
+      }
+    std::size_t start = 0;
+    while (start < n && !corner[start])
+      ++start;
+    start %= n;
+
+    SoilOutline result;
+    for (std::size_t k = 0; k < n; ++k)
+      {
+        const std::size_t i = (start + k) % n;
+        const double size = graded_size(parameters, guide_rod_radius, vertex(i));
+        const bool far_enough =
+            result.vertices.empty() || result.vertices.back().distance(vertex(i)) >= 1.5 * size;
+        const bool closes_too_short_a_gap = vertex(start).distance(vertex(i)) < 0.75 * size;
+        if (corner[i] || (far_enough && !(k > 0 && closes_too_short_a_gap)))
+          {
+            result.vertices.push_back(vertex(i));
+            result.segment_boundary_ids.push_back(outline.segment_boundary_ids[i]);
+          }
+      }
+    return result;
+  }
+
+  SoilMesh<2> mesh_soil_outline(const SoilOutline &given_outline, const SoilMeshParameters &mesh_parameters,
                                 const double guide_rod_radius)
   {
-    check_outline(outline);
-    const auto extent = outline_extent(outline);
+    check_outline(given_outline);
+    const auto extent = outline_extent(given_outline);
     mesh_parameters.check(extent[0], extent[1]);
+    const SoilOutline outline = thin_outline(given_outline, mesh_parameters, guide_rod_radius);
 
     const GmshSession session("soil_outline");
     const GmshOutlineSurface surface = add_outline_surface(outline, mesh_parameters.size_far_away);
     gmsh::model::geo::synchronize();
-    set_graded_size_field(mesh_parameters, guide_rod_radius, 10.0 * (extent[0] + extent[1]));
+    // Blossom recombination of an arbitrary outline's triangles leaves some
+    // unpaired; subdividing the recombined mesh (each quad into 4, each
+    // triangle into 3 quads) gives quadrilaterals only, from a mesh of twice
+    // the requested sizes.
+    set_graded_size_field(mesh_parameters, guide_rod_radius, 10.0 * (extent[0] + extent[1]), 2.0);
+    gmsh::option::setNumber("Mesh.SubdivisionAlgorithm", 1);
+    // Segments up to 1.5 times the doubled size stay one element each: gmsh
+    // would split one a little longer than the size in two, refining the
+    // boundary on every remeshing.
+    for (std::size_t i = 0; i < surface.curves.size(); ++i)
+      {
+        const auto &a = outline.vertices[i];
+        const auto &b = outline.vertices[(i + 1) % outline.vertices.size()];
+        if (a.distance(b) < 3.0 * graded_size(mesh_parameters, guide_rod_radius, 0.5 * (a + b)))
+          gmsh::model::mesh::setTransfiniteCurve(surface.curves[i], 2);
+      }
     gmsh::model::mesh::generate(2);
     require_only(gmsh_quadrangle, 2, surface.surface, "quadrilaterals");
 
@@ -181,8 +251,9 @@ namespace penetrator::geometry
     mesh.cells = renumbered(element_nodes(gmsh_quadrangle, surface.surface), dealii_from_gmsh_quad, nodes);
     for (std::size_t i = 0; i < surface.curves.size(); ++i)
       append_boundary_faces(
-        mesh, renumbered(element_nodes(gmsh_line, surface.curves[i]), std::array<unsigned int, 2>{{0, 1}}, nodes),
-        outline.segment_boundary_ids[i]);
+          mesh,
+          renumbered(element_nodes(gmsh_line, surface.curves[i]), std::array<unsigned int, 2>{{0, 1}}, nodes),
+          outline.segment_boundary_ids[i]);
     for (const auto &x : nodes.used_coordinates())
       mesh.vertices.emplace_back(x[0], x[1]);
     return mesh;
@@ -199,26 +270,27 @@ namespace penetrator::geometry
                                          const double penetrator_shell_radius)
   {
     domain.check(penetrator_shell_radius);
-    require_in_range(domain.guide_rod_radius > 0.0, "Soil domain/Guide-rod radius", domain.guide_rod_radius, "m",
-                     range_text('(', 0.0, penetrator_shell_radius, ')', "m for the 3D soil mesh"));
+    require_in_range(domain.guide_rod_radius > 0.0, "Soil domain/Guide-rod radius", domain.guide_rod_radius,
+                     "m", range_text('(', 0.0, penetrator_shell_radius, ')', "m for the 3D soil mesh"));
     const SoilOutline outline = rectangle_outline(domain);
     mesh_parameters.check(domain.outer_radius - domain.guide_rod_radius, domain.depth);
 
     const GmshSession session("soil_quarter_cylinder");
     const GmshOutlineSurface surface = add_outline_surface(outline, mesh_parameters.size_far_away);
-    const int layers =
-      std::max(2, static_cast<int>(std::ceil(0.5 * M_PI * domain.outer_radius / mesh_parameters.size_far_away)));
+    const int layers = std::max(
+        2, static_cast<int>(std::ceil(0.5 * M_PI * domain.outer_radius / mesh_parameters.size_far_away)));
     // Revolving the plane (x = r, y = z) about the y axis by -pi/2 sweeps it
     // into the quarter z >= 0; the coordinates are permuted below so that the
     // axis becomes z. Per swept surface gmsh returns the turned copy, the
     // volume, then one surface per boundary curve in the curve loop's order.
     gmsh::vectorpair swept;
-    gmsh::model::geo::revolve({{2, surface.surface}}, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, -0.5 * M_PI, swept, {layers},
-                              {}, true);
+    gmsh::model::geo::revolve({{2, surface.surface}}, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, -0.5 * M_PI, swept,
+                              {layers}, {}, true);
     if (swept.size() != surface.curves.size() + 2 || swept[1].first != 3)
       throw std::logic_error("gmsh's revolution of the soil section returned unexpected entities");
     gmsh::model::geo::synchronize();
-    set_graded_size_field(mesh_parameters, domain.guide_rod_radius, 10.0 * (domain.outer_radius + domain.depth));
+    set_graded_size_field(mesh_parameters, domain.guide_rod_radius,
+                          10.0 * (domain.outer_radius + domain.depth), 1.0);
     gmsh::model::mesh::generate(3);
     const int volume = swept[1].second;
     require_only(gmsh_hexahedron, 3, volume, "hexahedra");
@@ -227,8 +299,8 @@ namespace penetrator::geometry
     GmshNodeTable nodes;
     mesh.cells = renumbered(element_nodes(gmsh_hexahedron, volume), dealii_from_gmsh_hex, nodes);
     const auto add_surface = [&](const int tag, const unsigned int boundary_id) {
-      append_boundary_faces(mesh, renumbered(element_nodes(gmsh_quadrangle, tag), dealii_from_gmsh_quad, nodes),
-                            boundary_id);
+      append_boundary_faces(
+          mesh, renumbered(element_nodes(gmsh_quadrangle, tag), dealii_from_gmsh_quad, nodes), boundary_id);
     };
     add_surface(surface.surface, soil_boundary_id::symmetry_plane_y);
     add_surface(swept[0].second, soil_boundary_id::symmetry_plane_x);

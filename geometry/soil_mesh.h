@@ -2,12 +2,10 @@
 
 #include "geometry/soil_domain.h"
 
-#include <deal.II/base/point.h>
-
-#include <mpi.h>
-
 #include <array>
+#include <deal.II/base/point.h>
 #include <functional>
+#include <mpi.h>
 #include <vector>
 
 namespace dealii
@@ -61,13 +59,32 @@ namespace penetrator::geometry
 
   /**
    * Meshes any outline (the undeformed rectangle, or the deformed soil the
-   * large-deformation solver remeshes) with recombined quadrilaterals,
-   * graded: Size near the axis inside the fine zone {r <= r0 + Fine zone
-   * width, z >= -Fine zone depth}, growing linearly over Grading length to
-   * Size far away. Every outline vertex becomes a mesh vertex.
+   * large-deformation solver remeshes) with quadrilaterals only (blossom
+   * recombination, then one subdivision), graded: Size near the axis inside
+   * the fine zone {r <= r0 + Fine zone width, z >= -Fine zone depth},
+   * growing linearly over Grading length to Size far away.
+   *
+   * Outline vertices closer than the local size to the previous one are
+   * dropped unless the boundary id changes or the outline turns by more than
+   * 10 degrees there, so that remeshing an old mesh's boundary does not
+   * refine it; the kept vertices are mesh vertices, the boundary of the new
+   * mesh lies on the outline's segments between them.
    */
   SoilMesh<2> mesh_soil_outline(const SoilOutline &outline, const SoilMeshParameters &mesh_parameters,
                                 double guide_rod_radius);
+
+  /**
+   * The outline without the vertices a coarser boundary does not need, as
+   * mesh_soil_outline() uses it: a vertex stays if a boundary id changes
+   * there, if the outline turns there by more than 10 degrees, or if it is at
+   * least 1.5 local sizes from the last vertex kept. An old mesh's boundary,
+   * at spacing h, thus keeps every other vertex of its straight runs, which
+   * the doubled-then-subdivided mesh gives back at spacing h; straight runs
+   * lose vertices without changing the domain, and remeshing does not refine
+   * the boundary blow after blow.
+   */
+  SoilOutline thin_outline(const SoilOutline &outline, const SoilMeshParameters &mesh_parameters,
+                           double guide_rod_radius);
 
   /** mesh_soil_outline() of the rectangle, after checking the parameters against R. */
   SoilMesh<2> mesh_axisymmetric_soil(const SoilDomain &domain, const SoilMeshParameters &mesh_parameters,

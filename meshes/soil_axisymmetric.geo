@@ -25,11 +25,14 @@ Line(3) = {3, 4};
 Line(4) = {4, 1};
 Curve Loop(1) = {1, 2, 3, 4};
 Plane Surface(1) = {1};
-Physical Curve("axis_or_guide_rod", 1) = {4};
-Physical Curve("top_surface", 2) = {3};
-Physical Curve("bottom", 3) = {1};
-Physical Curve("outer_side", 4) = {2};
-Physical Surface("soil", 1) = {1};
+// soil_quarter_cylinder.geo includes this file and defines its own groups.
+If (!Exists(section_for_revolution))
+  Physical Curve("axis_or_guide_rod", 1) = {4};
+  Physical Curve("top_surface", 2) = {3};
+  Physical Curve("bottom", 3) = {1};
+  Physical Curve("outer_side", 4) = {2};
+  Physical Surface("soil", 1) = {1};
+EndIf
 
 extent = 10 * (outer_radius + depth);
 Field[1] = Box;

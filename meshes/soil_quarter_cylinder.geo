@@ -6,8 +6,8 @@
 // Units: m. In this file the axis is y (the section is drawn in the x-y
 // plane); the API version permutes coordinates so that the axis is z.
 // Physical surface ids are the boundary ids of geometry/soil_mesh.h.
+section_for_revolution = 1;
 Include "soil_axisymmetric.geo";
-Delete Physicals;
 layers = Ceil(0.5 * Pi * outer_radius / size_far);
 If (layers < 2)
   layers = 2;
