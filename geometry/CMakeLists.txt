@@ -25,3 +25,7 @@ target_link_libraries(geometry ${GMSH_LIBRARY})
 add_project_executable(benchmark_rigid_surface
   SOURCES benchmark_rigid_surface.cc
   DEPENDS geometry)
+
+add_project_executable(soil_mesh_report
+  SOURCES soil_mesh_report.cc
+  DEPENDS geometry)

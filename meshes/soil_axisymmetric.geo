@@ -35,9 +35,16 @@ If (!Exists(section_for_revolution))
 EndIf
 
 extent = 10 * (outer_radius + depth);
+// The axisymmetric mesh is recombined at twice the sizes and subdivided once
+// (all quadrilaterals, as the API version does for arbitrary outlines); the
+// quarter cylinder revolves the recombined section as it is.
+size_factor = 2;
+If (Exists(section_for_revolution))
+  size_factor = 1;
+EndIf
 Field[1] = Box;
-Field[1].VIn = size_near;
-Field[1].VOut = size_far;
+Field[1].VIn = size_factor * size_near;
+Field[1].VOut = size_factor * size_far;
 Field[1].XMin = -extent;
 Field[1].XMax = r0 + fine_width;
 Field[1].YMin = -fine_depth;
@@ -53,3 +60,6 @@ Mesh.MeshSizeExtendFromBoundary = 0;
 Mesh.Algorithm = 6;
 Mesh.RecombinationAlgorithm = 1;
 Recombine Surface{1};
+If (size_factor == 2)
+  Mesh.SubdivisionAlgorithm = 1;
+EndIf
