@@ -100,6 +100,33 @@ namespace penetrator::geometry
         for (auto &triangle : triangles)
           std::swap(triangle[1], triangle[2]);
     }
+
+    // The meridian's three curves (nose arc, shell, top) in gmsh's built-in
+    // kernel, in the plane y = 0 with the axis along y for the 2D mesh
+    // (@p axis = 1) or along z for the surface of revolution (@p axis = 2).
+    std::array<int, 3> add_meridian_curves(const PenetratorShape &shape, const double h,
+                                           const unsigned int axis)
+    {
+      namespace geo = gmsh::model::geo;
+      const auto add_point = [&](const double r, const double z) {
+        std::array<double, 3> x{{r, 0.0, 0.0}};
+        x[axis] = z;
+        return geo::addPoint(x[0], x[1], x[2], h);
+      };
+      const double R = shape.nose.shell_radius();
+      const double l = shape.nose.length();
+      const double top = l + shape.shell_length;
+      const int tip = add_point(0.0, 0.0);
+      const int centre = add_point(shape.nose.camber_radius(), 0.0);
+      const int shoulder = add_point(R, l);
+      const int top_of_shell = add_point(R, top);
+      const int top_on_axis = add_point(0.0, top);
+      return {{geo::addCircleArc(tip, centre, shoulder), geo::addLine(shoulder, top_of_shell),
+               geo::addLine(top_of_shell, top_on_axis)}};
+    }
+
+    constexpr std::array<PenetratorPart, 3> meridian_parts{
+        {PenetratorPart::nose, PenetratorPart::shell, PenetratorPart::top}};
   } // namespace
 
   PenetratorShape::PenetratorShape(const double shell_radius, const double caliber_radius_head,
@@ -115,34 +142,18 @@ namespace penetrator::geometry
   {
     check_surface_mesh_size(shape, mesh_size);
     const GmshSession session("penetrator_meridian");
-    namespace geo = gmsh::model::geo;
-    const double S = shape.nose.camber_radius();
-    const double R = shape.nose.shell_radius();
-    const double l = shape.nose.length();
-    const double top = l + shape.shell_length;
-    const double h = mesh_size;
-
-    const int tip = geo::addPoint(0.0, 0.0, 0.0, h);
-    const int centre = geo::addPoint(S, 0.0, 0.0, h);
-    const int shoulder = geo::addPoint(R, l, 0.0, h);
-    const int top_of_shell = geo::addPoint(R, top, 0.0, h);
-    const int top_on_axis = geo::addPoint(0.0, top, 0.0, h);
-    const std::array<std::pair<int, PenetratorPart>, 3> curves{{
-        {geo::addCircleArc(tip, centre, shoulder), PenetratorPart::nose},
-        {geo::addLine(shoulder, top_of_shell), PenetratorPart::shell},
-        {geo::addLine(top_of_shell, top_on_axis), PenetratorPart::top},
-    }};
-    geo::synchronize();
-    gmsh::option::setNumber("Mesh.MeshSizeMax", h);
+    const std::array<int, 3> curves = add_meridian_curves(shape, mesh_size, 1);
+    gmsh::model::geo::synchronize();
+    gmsh::option::setNumber("Mesh.MeshSizeMax", mesh_size);
     gmsh::model::mesh::generate(1);
 
     PenetratorBoundaryMesh<2> mesh;
     GmshNodeTable nodes;
-    for (const auto &[curve, part] : curves)
-      for (const auto &segment : gmsh_segments_of_curve(curve))
+    for (unsigned int c = 0; c < curves.size(); ++c)
+      for (const auto &segment : gmsh_segments_of_curve(curves[c]))
         {
           mesh.elements.push_back({{nodes.index(segment[0]), nodes.index(segment[1])}});
-          mesh.element_parts.push_back(part);
+          mesh.element_parts.push_back(meridian_parts[c]);
         }
     for (const auto &x : nodes.used_coordinates())
       mesh.vertices.emplace_back(x[0], x[1]);
@@ -154,20 +165,13 @@ namespace penetrator::geometry
     check_surface_mesh_size(shape, mesh_size);
     const GmshSession session("penetrator_surface");
     namespace geo = gmsh::model::geo;
-    const double S = shape.nose.camber_radius();
     const double R = shape.nose.shell_radius();
     const double l = shape.nose.length();
     const double top = l + shape.shell_length;
     const double h = mesh_size;
-
-    const int tip = geo::addPoint(0.0, 0.0, 0.0, h);
-    const int centre = geo::addPoint(S, 0.0, 0.0, h);
-    const int shoulder = geo::addPoint(R, 0.0, l, h);
-    const int top_of_shell = geo::addPoint(R, 0.0, top, h);
-    const int top_on_axis = geo::addPoint(0.0, 0.0, top, h);
-    gmsh::vectorpair meridian{{1, geo::addCircleArc(tip, centre, shoulder)},
-                              {1, geo::addLine(shoulder, top_of_shell)},
-                              {1, geo::addLine(top_of_shell, top_on_axis)}};
+    gmsh::vectorpair meridian;
+    for (const int curve : add_meridian_curves(shape, h, 2))
+      meridian.emplace_back(1, curve);
     // The built-in kernel revolves by less than pi at a time, and its surfaces
     // of revolution mesh far faster than OpenCASCADE's near the needle-like
     // tip, so the surface is swept in four quarter turns.

@@ -144,21 +144,34 @@ namespace
     return errors;
   }
 
+  // Meshes at h and h / 2 compared with the exact surface: the largest
+  // distance error falls by >= 3 (4 for second order; 3 allows for the
+  // non-nested gmsh meshes), stays below @p fine_error_bound, no sign is
+  // wrong, and normals are within @p normal_angle_bound of the exact ones.
+  template <int dim, typename Mesher>
+  void expect_convergence_with_correct_signs(const Mesher &mesher, const double coarse_size,
+                                             const double sign_margin, const double fine_error_bound,
+                                             const double normal_angle_bound)
+  {
+    const Errors coarse =
+        compare_with_exact(RigidSurface<dim>(mesher(reference_shape, coarse_size)), sign_margin);
+    const Errors fine =
+        compare_with_exact(RigidSurface<dim>(mesher(reference_shape, coarse_size / 2)), sign_margin);
+    EXPECT_LT(fine.largest_distance_error, coarse.largest_distance_error / 3.0)
+        << coarse.largest_distance_error << " -> " << fine.largest_distance_error;
+    EXPECT_LT(fine.largest_distance_error, fine_error_bound);
+    EXPECT_EQ(coarse.wrong_signs, 0u);
+    EXPECT_EQ(fine.wrong_signs, 0u);
+    EXPECT_LT(fine.largest_normal_angle, normal_angle_bound);
+  }
+
   // Oracle: the analytic distance to the arc and the cylinder. Chords of
-  // length h deviate from the arc by h^2 / (8 S), so the largest distance
-  // error must fall by about 4 per halving of h (>= 3 allows for the
-  // non-nested gmsh meshes). Normals: chord directions are O(h / S) off.
+  // length h deviate from the arc by h^2 / (8 S) = 1.8e-6 m at h = 1 mm;
+  // signs are compared 10 um away from the surface; chord normals are
+  // O(h / S) = 0.014 rad off.
   TEST(RigidSurface, MeridianDistanceConvergesToTheAnalyticDistanceWithCorrectSigns)
   {
-    const RigidSurface<2> coarse(mesh_penetrator_meridian(reference_shape, 0.002));
-    const RigidSurface<2> fine(mesh_penetrator_meridian(reference_shape, 0.001));
-    const Errors coarse_errors = compare_with_exact(coarse, 1e-5);
-    const Errors fine_errors = compare_with_exact(fine, 1e-5);
-    EXPECT_LT(fine_errors.largest_distance_error, coarse_errors.largest_distance_error / 3.0);
-    EXPECT_LT(fine_errors.largest_distance_error, 1e-5);
-    EXPECT_EQ(coarse_errors.wrong_signs, 0u);
-    EXPECT_EQ(fine_errors.wrong_signs, 0u);
-    EXPECT_LT(fine_errors.largest_normal_angle, 0.02);
+    expect_convergence_with_correct_signs<2>(mesh_penetrator_meridian, 0.002, 1e-5, 1e-5, 0.02);
   }
 
   // Same oracle on the surface of revolution. Faceting in the hoop direction
@@ -167,15 +180,7 @@ namespace
   // the exact surface, beyond the largest faceting error at h = 4 mm.
   TEST(RigidSurface, SurfaceDistanceConvergesToTheAnalyticDistanceWithCorrectSigns)
   {
-    const RigidSurface<3> coarse(mesh_penetrator_surface(reference_shape, 0.004));
-    const RigidSurface<3> fine(mesh_penetrator_surface(reference_shape, 0.002));
-    const Errors coarse_errors = compare_with_exact(coarse, 1e-4);
-    const Errors fine_errors = compare_with_exact(fine, 1e-4);
-    EXPECT_LT(fine_errors.largest_distance_error, coarse_errors.largest_distance_error / 3.0);
-    EXPECT_LT(fine_errors.largest_distance_error, 1e-4);
-    EXPECT_EQ(coarse_errors.wrong_signs, 0u);
-    EXPECT_EQ(fine_errors.wrong_signs, 0u);
-    EXPECT_LT(fine_errors.largest_normal_angle, 0.1);
+    expect_convergence_with_correct_signs<3>(mesh_penetrator_surface, 0.004, 1e-4, 1e-4, 0.1);
   }
 
   // Oracle: the independent exhaustive search over all elements. Both apply
