@@ -1,6 +1,7 @@
 #pragma once
 
 #include <mutex>
+#include <stdexcept>
 #include <string>
 
 namespace penetrator::geometry
@@ -32,4 +33,22 @@ namespace penetrator::geometry
   private:
     std::unique_lock<std::mutex> lock_;
   };
+
+  /**
+   * Calls @p call and turns gmsh's errors, which its C++ API throws as plain
+   * std::string, into std::runtime_error, so that callers (and
+   * generate_on_root_and_broadcast()) can catch them as std::exception.
+   */
+  template <typename Call>
+  auto rethrowing_gmsh_errors(const Call &call) -> decltype(call())
+  {
+    try
+      {
+        return call();
+      }
+    catch (const std::string &message)
+      {
+        throw std::runtime_error("gmsh: " + message);
+      }
+  }
 } // namespace penetrator::geometry

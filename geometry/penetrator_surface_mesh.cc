@@ -141,91 +141,95 @@ namespace penetrator::geometry
   PenetratorBoundaryMesh<2> mesh_penetrator_meridian(const PenetratorShape &shape, const double mesh_size)
   {
     check_surface_mesh_size(shape, mesh_size);
-    const GmshSession session("penetrator_meridian");
-    const std::array<int, 3> curves = add_meridian_curves(shape, mesh_size, 1);
-    gmsh::model::geo::synchronize();
-    gmsh::option::setNumber("Mesh.MeshSizeMax", mesh_size);
-    gmsh::model::mesh::generate(1);
+    return rethrowing_gmsh_errors([&] {
+      const GmshSession session("penetrator_meridian");
+      const std::array<int, 3> curves = add_meridian_curves(shape, mesh_size, 1);
+      gmsh::model::geo::synchronize();
+      gmsh::option::setNumber("Mesh.MeshSizeMax", mesh_size);
+      gmsh::model::mesh::generate(1);
 
-    PenetratorBoundaryMesh<2> mesh;
-    GmshNodeTable nodes;
-    for (unsigned int c = 0; c < curves.size(); ++c)
-      for (const auto &segment : gmsh_segments_of_curve(curves[c]))
-        {
-          mesh.elements.push_back({{nodes.index(segment[0]), nodes.index(segment[1])}});
-          mesh.element_parts.push_back(meridian_parts[c]);
-        }
-    for (const auto &x : nodes.used_coordinates())
-      mesh.vertices.emplace_back(x[0], x[1]);
-    return mesh;
+      PenetratorBoundaryMesh<2> mesh;
+      GmshNodeTable nodes;
+      for (unsigned int c = 0; c < curves.size(); ++c)
+        for (const auto &segment : gmsh_segments_of_curve(curves[c]))
+          {
+            mesh.elements.push_back({{nodes.index(segment[0]), nodes.index(segment[1])}});
+            mesh.element_parts.push_back(meridian_parts[c]);
+          }
+      for (const auto &x : nodes.used_coordinates())
+        mesh.vertices.emplace_back(x[0], x[1]);
+      return mesh;
+    });
   }
 
   PenetratorBoundaryMesh<3> mesh_penetrator_surface(const PenetratorShape &shape, const double mesh_size)
   {
     check_surface_mesh_size(shape, mesh_size);
-    const GmshSession session("penetrator_surface");
-    namespace geo = gmsh::model::geo;
-    const double R = shape.nose.shell_radius();
-    const double l = shape.nose.length();
-    const double top = l + shape.shell_length;
-    const double h = mesh_size;
-    gmsh::vectorpair meridian;
-    for (const int curve : add_meridian_curves(shape, h, 2))
-      meridian.emplace_back(1, curve);
-    // The built-in kernel revolves by less than pi at a time, and its surfaces
-    // of revolution mesh far faster than OpenCASCADE's near the needle-like
-    // tip, so the surface is swept in four quarter turns.
-    for (unsigned int quarter = 0; quarter < 4; ++quarter)
-      for (auto &curve : meridian)
-        {
-          // gmsh returns the turned curve first and the swept surface second
-          // (then the curves swept by end points off the axis).
-          gmsh::vectorpair swept;
-          geo::revolve({curve}, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.5 * M_PI, swept);
-          curve = swept[0];
-        }
-    geo::removeAllDuplicates();
-    geo::synchronize();
-    // Near the needle-like tip the hoop radius r of curvature falls below h,
-    // and a uniform size h would make the faceting error converge only like
-    // h^1.5 there; sizes shrinking with r, h (h + r) / (R + h), restore the
-    // second order at a modest cost in elements.
-    const int size_field = gmsh::model::mesh::field::add("MathEval");
-    std::ostringstream size_expression;
-    size_expression.precision(17);
-    size_expression << h << " * (" << h << " + sqrt(x * x + y * y)) / " << R + h;
-    gmsh::model::mesh::field::setString(size_field, "F", size_expression.str());
-    gmsh::model::mesh::field::setAsBackgroundMesh(size_field);
-    gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
-    gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
-    gmsh::model::mesh::generate(2);
-
-    PenetratorBoundaryMesh<3> mesh;
-    GmshNodeTable nodes;
-    gmsh::vectorpair surfaces;
-    gmsh::model::getEntities(surfaces, 2);
-    const double tolerance = 1e-6 * top;
-    for (const auto &surface : surfaces)
-      {
-        double x_min, y_min, z_min, x_max, y_max, z_max;
-        gmsh::model::getBoundingBox(2, surface.second, x_min, y_min, z_min, x_max, y_max, z_max);
-        const PenetratorPart part = z_max < l + tolerance     ? PenetratorPart::nose
-                                    : z_min > top - tolerance ? PenetratorPart::top
-                                                              : PenetratorPart::shell;
-        std::vector<std::size_t> element_tags;
-        std::vector<std::size_t> node_tags;
-        gmsh::model::mesh::getElementsByType(2, element_tags, node_tags, surface.second);
-        for (std::size_t e = 0; e < element_tags.size(); ++e)
+    return rethrowing_gmsh_errors([&] {
+      const GmshSession session("penetrator_surface");
+      namespace geo = gmsh::model::geo;
+      const double R = shape.nose.shell_radius();
+      const double l = shape.nose.length();
+      const double top = l + shape.shell_length;
+      const double h = mesh_size;
+      gmsh::vectorpair meridian;
+      for (const int curve : add_meridian_curves(shape, h, 2))
+        meridian.emplace_back(1, curve);
+      // The built-in kernel revolves by less than pi at a time, and its surfaces
+      // of revolution mesh far faster than OpenCASCADE's near the needle-like
+      // tip, so the surface is swept in four quarter turns.
+      for (unsigned int quarter = 0; quarter < 4; ++quarter)
+        for (auto &curve : meridian)
           {
-            mesh.elements.push_back({{nodes.index(node_tags[3 * e]), nodes.index(node_tags[3 * e + 1]),
-                                      nodes.index(node_tags[3 * e + 2])}});
-            mesh.element_parts.push_back(part);
+            // gmsh returns the turned curve first and the swept surface second
+            // (then the curves swept by end points off the axis).
+            gmsh::vectorpair swept;
+            geo::revolve({curve}, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.5 * M_PI, swept);
+            curve = swept[0];
           }
-      }
-    for (const auto &x : nodes.used_coordinates())
-      mesh.vertices.emplace_back(x[0], x[1], x[2]);
-    orient_closed_surface(mesh);
-    return mesh;
+      geo::removeAllDuplicates();
+      geo::synchronize();
+      // Near the needle-like tip the hoop radius r of curvature falls below h,
+      // and a uniform size h would make the faceting error converge only like
+      // h^1.5 there; sizes shrinking with r, h (h + r) / (R + h), restore the
+      // second order at a modest cost in elements.
+      const int size_field = gmsh::model::mesh::field::add("MathEval");
+      std::ostringstream size_expression;
+      size_expression.precision(17);
+      size_expression << h << " * (" << h << " + sqrt(x * x + y * y)) / " << R + h;
+      gmsh::model::mesh::field::setString(size_field, "F", size_expression.str());
+      gmsh::model::mesh::field::setAsBackgroundMesh(size_field);
+      gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
+      gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
+      gmsh::model::mesh::generate(2);
+
+      PenetratorBoundaryMesh<3> mesh;
+      GmshNodeTable nodes;
+      gmsh::vectorpair surfaces;
+      gmsh::model::getEntities(surfaces, 2);
+      const double tolerance = 1e-6 * top;
+      for (const auto &surface : surfaces)
+        {
+          double x_min, y_min, z_min, x_max, y_max, z_max;
+          gmsh::model::getBoundingBox(2, surface.second, x_min, y_min, z_min, x_max, y_max, z_max);
+          const PenetratorPart part = z_max < l + tolerance     ? PenetratorPart::nose
+                                      : z_min > top - tolerance ? PenetratorPart::top
+                                                                : PenetratorPart::shell;
+          std::vector<std::size_t> element_tags;
+          std::vector<std::size_t> node_tags;
+          gmsh::model::mesh::getElementsByType(2, element_tags, node_tags, surface.second);
+          for (std::size_t e = 0; e < element_tags.size(); ++e)
+            {
+              mesh.elements.push_back({{nodes.index(node_tags[3 * e]), nodes.index(node_tags[3 * e + 1]),
+                                        nodes.index(node_tags[3 * e + 2])}});
+              mesh.element_parts.push_back(part);
+            }
+        }
+      for (const auto &x : nodes.used_coordinates())
+        mesh.vertices.emplace_back(x[0], x[1], x[2]);
+      orient_closed_surface(mesh);
+      return mesh;
+    });
   }
 
   template <>

@@ -224,39 +224,41 @@ namespace penetrator::geometry
     mesh_parameters.check(extent[0], extent[1]);
     const SoilOutline outline = thin_outline(given_outline, mesh_parameters, guide_rod_radius);
 
-    const GmshSession session("soil_outline");
-    const GmshOutlineSurface surface = add_outline_surface(outline, mesh_parameters.size_far_away);
-    gmsh::model::geo::synchronize();
-    // Blossom recombination of an arbitrary outline's triangles leaves some
-    // unpaired; subdividing the recombined mesh (each quad into 4, each
-    // triangle into 3 quads) gives quadrilaterals only, from a mesh of twice
-    // the requested sizes.
-    set_graded_size_field(mesh_parameters, guide_rod_radius, 10.0 * (extent[0] + extent[1]), 2.0);
-    gmsh::option::setNumber("Mesh.SubdivisionAlgorithm", 1);
-    // Segments up to 1.5 times the doubled size stay one element each: gmsh
-    // would split one a little longer than the size in two, refining the
-    // boundary on every remeshing.
-    for (std::size_t i = 0; i < surface.curves.size(); ++i)
-      {
-        const auto &a = outline.vertices[i];
-        const auto &b = outline.vertices[(i + 1) % outline.vertices.size()];
-        if (a.distance(b) < 3.0 * graded_size(mesh_parameters, guide_rod_radius, 0.5 * (a + b)))
-          gmsh::model::mesh::setTransfiniteCurve(surface.curves[i], 2);
-      }
-    gmsh::model::mesh::generate(2);
-    require_only(gmsh_quadrangle, 2, surface.surface, "quadrilaterals");
+    return rethrowing_gmsh_errors([&] {
+      const GmshSession session("soil_outline");
+      const GmshOutlineSurface surface = add_outline_surface(outline, mesh_parameters.size_far_away);
+      gmsh::model::geo::synchronize();
+      // Blossom recombination of an arbitrary outline's triangles leaves some
+      // unpaired; subdividing the recombined mesh (each quad into 4, each
+      // triangle into 3 quads) gives quadrilaterals only, from a mesh of twice
+      // the requested sizes.
+      set_graded_size_field(mesh_parameters, guide_rod_radius, 10.0 * (extent[0] + extent[1]), 2.0);
+      gmsh::option::setNumber("Mesh.SubdivisionAlgorithm", 1);
+      // Segments up to 1.5 times the doubled size stay one element each: gmsh
+      // would split one a little longer than the size in two, refining the
+      // boundary on every remeshing.
+      for (std::size_t i = 0; i < surface.curves.size(); ++i)
+        {
+          const auto &a = outline.vertices[i];
+          const auto &b = outline.vertices[(i + 1) % outline.vertices.size()];
+          if (a.distance(b) < 3.0 * graded_size(mesh_parameters, guide_rod_radius, 0.5 * (a + b)))
+            gmsh::model::mesh::setTransfiniteCurve(surface.curves[i], 2);
+        }
+      gmsh::model::mesh::generate(2);
+      require_only(gmsh_quadrangle, 2, surface.surface, "quadrilaterals");
 
-    SoilMesh<2> mesh;
-    GmshNodeTable nodes;
-    mesh.cells = renumbered(element_nodes(gmsh_quadrangle, surface.surface), dealii_from_gmsh_quad, nodes);
-    for (std::size_t i = 0; i < surface.curves.size(); ++i)
-      append_boundary_faces(
-          mesh,
-          renumbered(element_nodes(gmsh_line, surface.curves[i]), std::array<unsigned int, 2>{{0, 1}}, nodes),
-          outline.segment_boundary_ids[i]);
-    for (const auto &x : nodes.used_coordinates())
-      mesh.vertices.emplace_back(x[0], x[1]);
-    return mesh;
+      SoilMesh<2> mesh;
+      GmshNodeTable nodes;
+      mesh.cells = renumbered(element_nodes(gmsh_quadrangle, surface.surface), dealii_from_gmsh_quad, nodes);
+      for (std::size_t i = 0; i < surface.curves.size(); ++i)
+        append_boundary_faces(mesh,
+                              renumbered(element_nodes(gmsh_line, surface.curves[i]),
+                                         std::array<unsigned int, 2>{{0, 1}}, nodes),
+                              outline.segment_boundary_ids[i]);
+      for (const auto &x : nodes.used_coordinates())
+        mesh.vertices.emplace_back(x[0], x[1]);
+      return mesh;
+    });
   }
 
   SoilMesh<2> mesh_axisymmetric_soil(const SoilDomain &domain, const SoilMeshParameters &mesh_parameters,
@@ -275,40 +277,42 @@ namespace penetrator::geometry
     const SoilOutline outline = rectangle_outline(domain);
     mesh_parameters.check(domain.outer_radius - domain.guide_rod_radius, domain.depth);
 
-    const GmshSession session("soil_quarter_cylinder");
-    const GmshOutlineSurface surface = add_outline_surface(outline, mesh_parameters.size_far_away);
-    const int layers = std::max(
-        2, static_cast<int>(std::ceil(0.5 * M_PI * domain.outer_radius / mesh_parameters.size_far_away)));
-    // Revolving the plane (x = r, y = z) about the y axis by -pi/2 sweeps it
-    // into the quarter z >= 0; the coordinates are permuted below so that the
-    // axis becomes z. Per swept surface gmsh returns the turned copy, the
-    // volume, then one surface per boundary curve in the curve loop's order.
-    gmsh::vectorpair swept;
-    gmsh::model::geo::revolve({{2, surface.surface}}, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, -0.5 * M_PI, swept,
-                              {layers}, {}, true);
-    if (swept.size() != surface.curves.size() + 2 || swept[1].first != 3)
-      throw std::logic_error("gmsh's revolution of the soil section returned unexpected entities");
-    gmsh::model::geo::synchronize();
-    set_graded_size_field(mesh_parameters, domain.guide_rod_radius,
-                          10.0 * (domain.outer_radius + domain.depth), 1.0);
-    gmsh::model::mesh::generate(3);
-    const int volume = swept[1].second;
-    require_only(gmsh_hexahedron, 3, volume, "hexahedra");
+    return rethrowing_gmsh_errors([&] {
+      const GmshSession session("soil_quarter_cylinder");
+      const GmshOutlineSurface surface = add_outline_surface(outline, mesh_parameters.size_far_away);
+      const int layers = std::max(
+          2, static_cast<int>(std::ceil(0.5 * M_PI * domain.outer_radius / mesh_parameters.size_far_away)));
+      // Revolving the plane (x = r, y = z) about the y axis by -pi/2 sweeps it
+      // into the quarter z >= 0; the coordinates are permuted below so that the
+      // axis becomes z. Per swept surface gmsh returns the turned copy, the
+      // volume, then one surface per boundary curve in the curve loop's order.
+      gmsh::vectorpair swept;
+      gmsh::model::geo::revolve({{2, surface.surface}}, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, -0.5 * M_PI, swept,
+                                {layers}, {}, true);
+      if (swept.size() != surface.curves.size() + 2 || swept[1].first != 3)
+        throw std::logic_error("gmsh's revolution of the soil section returned unexpected entities");
+      gmsh::model::geo::synchronize();
+      set_graded_size_field(mesh_parameters, domain.guide_rod_radius,
+                            10.0 * (domain.outer_radius + domain.depth), 1.0);
+      gmsh::model::mesh::generate(3);
+      const int volume = swept[1].second;
+      require_only(gmsh_hexahedron, 3, volume, "hexahedra");
 
-    SoilMesh<3> mesh;
-    GmshNodeTable nodes;
-    mesh.cells = renumbered(element_nodes(gmsh_hexahedron, volume), dealii_from_gmsh_hex, nodes);
-    const auto add_surface = [&](const int tag, const unsigned int boundary_id) {
-      append_boundary_faces(
-          mesh, renumbered(element_nodes(gmsh_quadrangle, tag), dealii_from_gmsh_quad, nodes), boundary_id);
-    };
-    add_surface(surface.surface, soil_boundary_id::symmetry_plane_y);
-    add_surface(swept[0].second, soil_boundary_id::symmetry_plane_x);
-    for (std::size_t i = 0; i < surface.curves.size(); ++i)
-      add_surface(swept[2 + i].second, outline.segment_boundary_ids[i]);
-    for (const auto &x : nodes.used_coordinates())
-      mesh.vertices.emplace_back(x[0], x[2], x[1]);
-    return mesh;
+      SoilMesh<3> mesh;
+      GmshNodeTable nodes;
+      mesh.cells = renumbered(element_nodes(gmsh_hexahedron, volume), dealii_from_gmsh_hex, nodes);
+      const auto add_surface = [&](const int tag, const unsigned int boundary_id) {
+        append_boundary_faces(
+            mesh, renumbered(element_nodes(gmsh_quadrangle, tag), dealii_from_gmsh_quad, nodes), boundary_id);
+      };
+      add_surface(surface.surface, soil_boundary_id::symmetry_plane_y);
+      add_surface(swept[0].second, soil_boundary_id::symmetry_plane_x);
+      for (std::size_t i = 0; i < surface.curves.size(); ++i)
+        add_surface(swept[2 + i].second, outline.segment_boundary_ids[i]);
+      for (const auto &x : nodes.used_coordinates())
+        mesh.vertices.emplace_back(x[0], x[2], x[1]);
+      return mesh;
+    });
   }
 
   namespace
@@ -354,6 +358,10 @@ namespace penetrator::geometry
         catch (const std::exception &error)
           {
             failure = {2, error.what()};
+          }
+        catch (...)
+          {
+            failure = {2, "unknown exception while generating the soil mesh"};
           }
       }
     failure = dealii::Utilities::MPI::broadcast(communicator, failure, 0);

@@ -1,5 +1,6 @@
 #include "geometry/penetrator_surface_mesh.h"
 #include "geometry/soil_mesh.h"
+#include "tests/geometry/coarse_soil_mesh_sizes.h"
 
 #include <deal.II/base/parameter_handler.h>
 #include <gtest/gtest.h>
@@ -30,13 +31,7 @@ namespace
       }
   }
 
-  SoilMeshParameters coarse_sizes()
-  {
-    SoilMeshParameters sizes;
-    sizes.size_near_axis = 0.01;
-    sizes.size_far_away = 0.05;
-    return sizes;
-  }
+  using test_support::coarse_soil_mesh_sizes;
 
   TEST(BadInput, CaliberRadiusHeadBelowOneHalf)
   {
@@ -65,15 +60,15 @@ namespace
     const SoilDomain domain;
     for (const double size : {0.0, -0.01})
       {
-        SoilMeshParameters sizes = coarse_sizes();
+        SoilMeshParameters sizes = coarse_soil_mesh_sizes();
         sizes.size_near_axis = size;
         expect_error_naming([&] { mesh_axisymmetric_soil(domain, sizes, shell_radius); },
                             "Mesh/Size near the axis");
-        sizes = coarse_sizes();
+        sizes = coarse_soil_mesh_sizes();
         sizes.size_far_away = size;
         expect_error_naming([&] { mesh_axisymmetric_soil(domain, sizes, shell_radius); },
                             "Mesh/Size far away");
-        sizes = coarse_sizes();
+        sizes = coarse_soil_mesh_sizes();
         sizes.grading_length = size;
         expect_error_naming([&] { mesh_axisymmetric_soil(domain, sizes, shell_radius); },
                             "Mesh/Grading length");
@@ -84,9 +79,9 @@ namespace
   {
     SoilDomain domain;
     domain.guide_rod_radius = shell_radius;
-    expect_error_naming([&] { mesh_axisymmetric_soil(domain, coarse_sizes(), shell_radius); },
+    expect_error_naming([&] { mesh_axisymmetric_soil(domain, coarse_soil_mesh_sizes(), shell_radius); },
                         "Soil domain/Guide-rod radius");
-    expect_error_naming([&] { mesh_quarter_cylinder_soil(domain, coarse_sizes(), shell_radius); },
+    expect_error_naming([&] { mesh_quarter_cylinder_soil(domain, coarse_soil_mesh_sizes(), shell_radius); },
                         "Soil domain/Guide-rod radius");
   }
 
@@ -94,7 +89,7 @@ namespace
   {
     SoilDomain domain;
     domain.guide_rod_radius = 0.0;
-    expect_error_naming([&] { mesh_quarter_cylinder_soil(domain, coarse_sizes(), shell_radius); },
+    expect_error_naming([&] { mesh_quarter_cylinder_soil(domain, coarse_soil_mesh_sizes(), shell_radius); },
                         "Soil domain/Guide-rod radius");
   }
 
@@ -102,9 +97,9 @@ namespace
   {
     SoilDomain domain;
     domain.depth = 0.04;
-    expect_error_naming([&] { mesh_axisymmetric_soil(domain, coarse_sizes(), shell_radius); },
+    expect_error_naming([&] { mesh_axisymmetric_soil(domain, coarse_soil_mesh_sizes(), shell_radius); },
                         "Mesh/Size far away");
-    SoilMeshParameters sizes = coarse_sizes();
+    SoilMeshParameters sizes = coarse_soil_mesh_sizes();
     sizes.size_near_axis = 0.1;
     expect_error_naming([&] { mesh_axisymmetric_soil(SoilDomain(), sizes, shell_radius); },
                         "Mesh/Size near the axis");
@@ -116,7 +111,7 @@ namespace
   {
     SoilOutline outline = rectangle_outline(SoilDomain());
     std::reverse(outline.vertices.begin(), outline.vertices.end());
-    EXPECT_THROW(mesh_soil_outline(outline, coarse_sizes(), 0.002), std::invalid_argument);
+    EXPECT_THROW(mesh_soil_outline(outline, coarse_soil_mesh_sizes(), 0.002), std::invalid_argument);
   }
 
   // The parameter file route: entries reach the structs, and deal.II's

@@ -1,5 +1,6 @@
 #include "geometry/mesh_quality.h"
 #include "geometry/soil_mesh.h"
+#include "tests/geometry/coarse_soil_mesh_sizes.h"
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/distributed/tria.h>
@@ -10,13 +11,7 @@ namespace
 {
   using namespace penetrator::geometry;
 
-  SoilMeshParameters coarse_sizes()
-  {
-    SoilMeshParameters sizes;
-    sizes.size_near_axis = 0.01;
-    sizes.size_far_away = 0.05;
-    return sizes;
-  }
+  using test_support::coarse_soil_mesh_sizes;
 
   // Generated on rank 0, broadcast, and imported into a p4est triangulation
   // on two ranks. Oracles: the rectangle's area (round-off), the cell count
@@ -27,7 +22,7 @@ namespace
     const MPI_Comm communicator = MPI_COMM_WORLD;
     const SoilDomain domain;
     const SoilMesh<2> mesh = generate_on_root_and_broadcast<2>(
-        [&] { return mesh_axisymmetric_soil(domain, coarse_sizes(), 0.0175); }, communicator);
+        [&] { return mesh_axisymmetric_soil(domain, coarse_soil_mesh_sizes(), 0.0175); }, communicator);
 
     dealii::parallel::distributed::Triangulation<2> distributed(communicator);
     create_triangulation(mesh, distributed);
@@ -50,9 +45,10 @@ namespace
   {
     SoilDomain domain;
     domain.guide_rod_radius = 0.02;
-    EXPECT_THROW(generate_on_root_and_broadcast<2>(
-                     [&] { return mesh_axisymmetric_soil(domain, coarse_sizes(), 0.0175); }, MPI_COMM_WORLD),
-                 std::invalid_argument);
+    EXPECT_THROW(
+        generate_on_root_and_broadcast<2>(
+            [&] { return mesh_axisymmetric_soil(domain, coarse_soil_mesh_sizes(), 0.0175); }, MPI_COMM_WORLD),
+        std::invalid_argument);
   }
 } // namespace
 
