@@ -1,5 +1,6 @@
 #include "impact/closed_form_study.h"
 
+#include "geometry/penetrator_surface_mesh.h"
 #include "impact/closed_form_outputs.h"
 #include "impact/depth_curve_plot.h"
 
@@ -100,10 +101,11 @@ namespace penetrator::impact
   {
     const auto &penetrator = parameters.penetrator;
     const auto &soil = parameters.soil;
-    const geometry::ConcaveArcNose nose(penetrator.shell_radius, penetrator.caliber_radius_head);
+    const geometry::PenetratorShape shape(penetrator.shell_radius, penetrator.caliber_radius_head,
+                                          penetrator.total_length);
     const ClosedFormSoil closed_form_soil{soil.density * parameters.gravity, soil.mohr_coulomb.cohesion,
                                           soil.mohr_coulomb.friction_angle, soil.interface_friction_angle};
-    return ClosedFormPenetrationModel(nose, penetrator.total_length - nose.length(), penetrator.mass,
+    return ClosedFormPenetrationModel(shape.nose, shape.shell_length, penetrator.mass,
                                       parameters.impacts.include_weight ? parameters.gravity : 0.0,
                                       closed_form_soil);
   }

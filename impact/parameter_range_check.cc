@@ -1,8 +1,9 @@
 #include "impact/parameter_range_check.h"
 
+#include "geometry/parameter_check.h"
+
 #include <cmath>
 #include <sstream>
-#include <stdexcept>
 
 namespace penetrator::impact
 {
@@ -44,12 +45,7 @@ namespace penetrator::impact
   void check_parameter_range(const std::string &entry, const double value, const std::string &unit,
                              const AllowedRange &range)
   {
-    if (std::isfinite(value) && range.contains(value))
-      return;
-    const std::string unit_suffix = unit.empty() ? "" : " " + unit;
-    std::ostringstream message;
-    message << entry << " = " << value << unit_suffix << " is outside the allowed range " << range.to_string()
-            << unit_suffix;
-    throw std::invalid_argument(message.str());
+    geometry::require_in_range(range.contains(value), entry, value, unit,
+                               range.to_string() + (unit.empty() ? "" : " " + unit));
   }
 } // namespace penetrator::impact

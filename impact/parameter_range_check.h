@@ -22,9 +22,9 @@ namespace penetrator::impact
   AllowedRange non_negative();
 
   /**
-   * Throws std::invalid_argument with the one-line message
+   * Throws std::invalid_argument with the project's one-line message
    * "<entry> = <value> <unit> is outside the allowed range <range> <unit>"
-   * unless value is finite and in range. entry is the parameter-file path,
+   * (geometry::require_in_range) unless value is finite and in range. entry is the parameter-file path,
    * e.g. "Soil/Friction angle"; value and range are given in the unit of the
    * parameter file.
    */

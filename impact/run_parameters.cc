@@ -1,6 +1,6 @@
 #include "impact/run_parameters.h"
 
-#include "geometry/concave_arc_nose.h"
+#include "geometry/penetrator_surface_mesh.h"
 #include "impact/parameter_range_check.h"
 
 #include <cmath>
@@ -164,15 +164,15 @@ namespace penetrator::impact
 
     PenetratorParameters parse_penetrator(const dealii::ParameterHandler &prm)
     {
-      const std::string s = "Penetrator";
+      // The shape checks R, psi and that the total length exceeds the nose.
+      const geometry::PenetratorShape shape(prm.get_double("Shell radius"),
+                                            prm.get_double("Caliber radius head"),
+                                            prm.get_double("Total length"));
       PenetratorParameters p;
-      // R and psi are checked by the nose itself, which the other checks need.
-      const geometry::ConcaveArcNose nose(prm.get_double("Shell radius"),
-                                          prm.get_double("Caliber radius head"));
-      p.shell_radius = nose.shell_radius();
-      p.caliber_radius_head = nose.caliber_radius_head();
-      p.total_length = get_checked(prm, s, "Total length", "m", {nose.length(), false, INFINITY, false});
-      p.mass = get_checked(prm, s, "Mass", "kg", positive());
+      p.shell_radius = shape.nose.shell_radius();
+      p.caliber_radius_head = shape.nose.caliber_radius_head();
+      p.total_length = shape.nose.length() + shape.shell_length;
+      p.mass = get_checked(prm, "Penetrator", "Mass", "kg", positive());
       return p;
     }
 

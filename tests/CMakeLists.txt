@@ -16,6 +16,8 @@ function(add_gtest name)
   cmake_parse_arguments(ARG "" "MPI_RANKS;TIMEOUT" "SOURCES;DEPENDS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   deal_ii_setup_target(${name})
+  # Shared test helpers are included as "support/...".
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
   target_link_libraries(${name} ${ARG_DEPENDS} GTest::gtest)
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)

@@ -1,4 +1,3 @@
-add_gtest(nose_profile_test SOURCES nose_profile_test.cc DEPENDS geometry GTest::gtest_main)
 add_gtest(closed_form_model_test SOURCES closed_form_model_test.cc DEPENDS impact GTest::gtest_main)
 add_gtest(closed_form_numerics_test SOURCES closed_form_numerics_test.cc DEPENDS impact GTest::gtest_main)
 

@@ -1,7 +1,7 @@
 // The numerical building blocks of the closed-form model, each against an
 // independent oracle.
 
-#include "composite_gauss.h"
+#include "support/composite_gauss.h"
 #include "impact/adaptive_quadrature.h"
 #include "impact/bracketed_root.h"
 #include "impact/cubic_polynomial.h"
