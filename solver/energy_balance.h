@@ -1,0 +1,39 @@
+#pragma once
+
+namespace penetrator::solver
+{
+  /**
+   * Energy bookkeeping of the explicit run, in J (axisymmetric: of the whole
+   * body of revolution). Work terms are accumulated since the start with the
+   * midpoint rule of central differences, so that
+   *   kinetic + internal_work + absorbed = initial_kinetic + gravity_work + external_work
+   * holds up to the time-discretisation error; residual() is the solver's
+   * own honesty check.
+   */
+  struct EnergyBalance
+  {
+    double kinetic = 0.0;
+    double initial_kinetic = 0.0;
+    /// Work of the stresses (incl. bulk viscosity) on the deformation.
+    double internal_work = 0.0;
+    /// Stored elastic energy now minus at the start, from the stresses and the elastic compliance.
+    double elastic_energy_change = 0.0;
+    /// Plastic work integrated from the Mohr-Coulomb updates (part of internal_work).
+    double plastic_dissipation = 0.0;
+    /// Energy taken out by the viscous absorbing boundaries.
+    double absorbed = 0.0;
+    /// Work of gravity on the displacements.
+    double gravity_work = 0.0;
+    /// Work of prescribed tractions, of supports of the initial stress on absorbing boundaries,
+    /// and of nodal forces handed in from outside (contact).
+    double external_work = 0.0;
+
+    /// Internal work neither stored elastically nor dissipated plastically: the bulk viscosity's share.
+    double viscous_dissipation() const { return internal_work - elastic_energy_change - plastic_dissipation; }
+
+    double residual() const
+    {
+      return kinetic + internal_work + absorbed - initial_kinetic - gravity_work - external_work;
+    }
+  };
+} // namespace penetrator::solver

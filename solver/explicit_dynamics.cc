@@ -1,0 +1,953 @@
+#include "solver/explicit_dynamics.h"
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/numbers.h>
+#include <deal.II/base/partitioner.h>
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping_q.h>
+#include <deal.II/grid/tria.h>
+#include <deal.II/lac/la_parallel_vector.h>
+#include <deal.II/lac/vector.h>
+#include <deal.II/numerics/data_out.h>
+
+#include "solver/atomic_file.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace penetrator::solver
+{
+  namespace
+  {
+    using namespace dealii;
+
+    /**
+     * Q1 shape functions on the unit cell at the 2^dim Gauss points, vertices
+     * in deal.II's lexicographic order (bit d of the vertex index is the
+     * reference coordinate d), so that the step loop needs no FEValues.
+     */
+    template <int dim>
+    struct Q1GaussTables
+    {
+      static constexpr unsigned int n_vertices = 1U << dim;
+      static constexpr unsigned int n_points = 1U << dim;
+
+      double value[n_points][n_vertices];
+      double gradient[n_points][n_vertices][dim];
+      double weight = 1.0 / n_points;
+
+      Q1GaussTables()
+      {
+        const double gauss[2] = {0.5 - 0.5 / std::sqrt(3.0), 0.5 + 0.5 / std::sqrt(3.0)};
+        for (unsigned int q = 0; q < n_points; ++q)
+          for (unsigned int v = 0; v < n_vertices; ++v)
+            {
+              double factor[dim], slope[dim];
+              for (unsigned int d = 0; d < dim; ++d)
+                {
+                  const double xi = gauss[(q >> d) & 1U];
+                  const bool upper = (v >> d) & 1U;
+                  factor[d] = upper ? xi : 1.0 - xi;
+                  slope[d] = upper ? 1.0 : -1.0;
+                }
+              value[q][v] = 1.0;
+              for (unsigned int d = 0; d < dim; ++d)
+                {
+                  value[q][v] *= factor[d];
+                  gradient[q][v][d] = slope[d];
+                  for (unsigned int e = 0; e < dim; ++e)
+                    if (e != d)
+                      gradient[q][v][d] *= factor[e];
+                }
+            }
+      }
+    };
+
+    template <int dim>
+    double invert(const double (&a)[dim][dim], double (&inverse)[dim][dim]);
+
+    template <>
+    double invert<2>(const double (&a)[2][2], double (&inverse)[2][2])
+    {
+      const double det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
+      const double s = 1.0 / det;
+      inverse[0][0] = a[1][1] * s;
+      inverse[0][1] = -a[0][1] * s;
+      inverse[1][0] = -a[1][0] * s;
+      inverse[1][1] = a[0][0] * s;
+      return det;
+    }
+
+    template <>
+    double invert<3>(const double (&a)[3][3], double (&inverse)[3][3])
+    {
+      const double c00 = a[1][1] * a[2][2] - a[1][2] * a[2][1];
+      const double c01 = a[1][2] * a[2][0] - a[1][0] * a[2][2];
+      const double c02 = a[1][0] * a[2][1] - a[1][1] * a[2][0];
+      const double det = a[0][0] * c00 + a[0][1] * c01 + a[0][2] * c02;
+      const double s = 1.0 / det;
+      inverse[0][0] = c00 * s;
+      inverse[1][0] = c01 * s;
+      inverse[2][0] = c02 * s;
+      inverse[0][1] = (a[0][2] * a[2][1] - a[0][1] * a[2][2]) * s;
+      inverse[1][1] = (a[0][0] * a[2][2] - a[0][2] * a[2][0]) * s;
+      inverse[2][1] = (a[0][1] * a[2][0] - a[0][0] * a[2][1]) * s;
+      inverse[0][2] = (a[0][1] * a[1][2] - a[0][2] * a[1][1]) * s;
+      inverse[1][2] = (a[0][2] * a[1][0] - a[0][0] * a[1][2]) * s;
+      inverse[2][2] = (a[0][0] * a[1][1] - a[0][1] * a[1][0]) * s;
+      return det;
+    }
+
+    bool contains(const std::vector<types::boundary_id> &ids, const types::boundary_id id)
+    {
+      return std::find(ids.begin(), ids.end(), id) != ids.end();
+    }
+
+    /// The coordinate axis a face normal points along; throws for oblique roller faces.
+    template <int dim>
+    unsigned int normal_axis(const Tensor<1, dim> &normal, const types::boundary_id id)
+    {
+      for (unsigned int d = 0; d < dim; ++d)
+        if (std::abs(std::abs(normal[d]) - 1.0) < 1e-8)
+          return d;
+      throw std::invalid_argument("Boundary conditions/Roller boundary ids: boundary id " + std::to_string(id) +
+                                  " has a face that is not normal to a coordinate axis; rollers need "
+                                  "axis-aligned faces");
+    }
+  } // namespace
+
+  template <int dim>
+  struct ExplicitDynamics<dim>::Implementation
+  {
+    static constexpr unsigned int n_vertices = 1U << dim;
+    static constexpr unsigned int n_points = 1U << dim;
+    static constexpr unsigned int dofs_per_cell = n_vertices * dim;
+    static constexpr bool axisymmetric = (dim == 2);
+    using DistributedVector = LinearAlgebra::distributed::Vector<double>;
+
+    /// A quadrature point on a boundary face, in the reference configuration.
+    struct FacePoint
+    {
+      Point<dim> position;
+      Tensor<1, dim> normal;
+      double area; ///< JxW, times 2 pi r in the axisymmetric case
+      std::array<unsigned int, dofs_per_cell> dofs; ///< local indices, [vertex][component]
+      std::array<double, n_vertices> shape_value;
+    };
+
+    Implementation(const Triangulation<dim, dim> &triangulation,
+                   const ExplicitDynamicsParameters &parameters,
+                   const materials::MohrCoulombParameters &soil);
+
+    void setup_cells();
+    void setup_nodes();
+    void setup_boundaries();
+    std::vector<FacePoint> collect_face_points(const std::vector<types::boundary_id> &boundary_ids) const;
+    /// Internal forces at the current configuration; with a nonzero step also the material update.
+    void assemble_internal_forces(double time_step, bool update_material);
+    void assemble_external_forces();
+    void compute_accelerations_and_energies(double time_step, bool accumulate_work);
+    /// The elastic energy of the current (initial) stress becomes the zero of elastic_energy_change.
+    void take_stored_energy_as_reference()
+    {
+      initial_elastic_energy += energy.elastic_energy_change;
+      energy.elastic_energy_change = 0.0;
+    }
+
+    const Triangulation<dim, dim> &triangulation;
+    MPI_Comm communicator;
+    ExplicitDynamicsParameters parameters;
+    materials::MohrCoulomb material;
+    double p_wave_modulus;
+    double bulk_modulus;
+    double shear_modulus;
+    Q1GaussTables<dim> tables;
+
+    FESystem<dim> fe;
+    DoFHandler<dim> dof_handler;
+    std::shared_ptr<const Utilities::MPI::Partitioner> partitioner;
+    unsigned int n_owned_dofs = 0;
+
+    DistributedVector reference_position, displacement, velocity, internal_force, external_force;
+
+    std::vector<unsigned int> cell_dofs; ///< [cell][vertex][component] local dof indices
+    std::vector<unsigned int> cell_active_index;
+    std::vector<double> reference_volume; ///< per quadrature point, dV in the reference configuration
+    std::vector<double> current_volume;
+    std::vector<materials::MaterialPointState> states;
+    std::vector<Point<dim>> point_position; ///< current quadrature point positions (after each step)
+
+    /// Per owned dof.
+    std::vector<double> mass, acceleration, gravity_force, support_force, previous_internal_force,
+      previous_external_force;
+    std::vector<char> constrained;
+
+    std::vector<FacePoint> absorbing_face_points;
+    double local_elastic_energy = 0.0;
+    double local_plastic_work = 0.0;
+    std::vector<double> absorbing_force;
+
+    /// Per owned node: its dofs (local indices).
+    std::vector<std::array<unsigned int, dim>> node_dofs;
+    /// Owned nodes with dashpots and their damping blocks (N s/m).
+    std::vector<unsigned int> absorbing_nodes;
+    std::vector<Tensor<2, dim>> absorbing_damping;
+
+    std::vector<std::pair<std::vector<FacePoint>, TractionFunction>> tractions;
+    NodalForceCallback nodal_force_callback;
+    std::vector<Point<dim>> callback_positions;
+    std::vector<Tensor<1, dim>> callback_velocities, callback_forces;
+
+    double current_time = 0.0;
+    unsigned int steps = 0;
+    double previous_time_step = 0.0;
+    double stable_step = 0.0;
+    double initial_elastic_energy = 0.0;
+    EnergyBalance energy;
+
+    std::vector<std::pair<double, std::string>> pvd_records;
+    std::vector<XDMFEntry> xdmf_entries;
+  };
+
+  template <int dim>
+  ExplicitDynamics<dim>::Implementation::Implementation(const Triangulation<dim, dim> &triangulation,
+                                                        const ExplicitDynamicsParameters &parameters,
+                                                        const materials::MohrCoulombParameters &soil)
+    : triangulation(triangulation)
+    , communicator(triangulation.get_communicator())
+    , parameters(parameters)
+    , material(soil)
+    , p_wave_modulus(material.p_wave_modulus())
+    , bulk_modulus(material.bulk_modulus())
+    , shear_modulus(material.shear_modulus())
+    , fe(FE_Q<dim>(1), dim)
+    , dof_handler(triangulation)
+  {
+    parameters.validate();
+    dof_handler.distribute_dofs(fe);
+    IndexSet active_dofs;
+    DoFTools::extract_locally_active_dofs(dof_handler, active_dofs);
+    partitioner = std::make_shared<Utilities::MPI::Partitioner>(dof_handler.locally_owned_dofs(), active_dofs,
+                                                                communicator);
+    n_owned_dofs = partitioner->locally_owned_size();
+    for (DistributedVector *vector :
+         {&reference_position, &displacement, &velocity, &internal_force, &external_force})
+      vector->reinit(partitioner);
+    for (std::vector<double> *vector :
+         {&mass, &acceleration, &gravity_force, &support_force, &previous_internal_force, &previous_external_force})
+      vector->assign(n_owned_dofs, 0.0);
+    constrained.assign(n_owned_dofs, 0);
+
+    setup_cells();
+    setup_nodes();
+    setup_boundaries();
+    assemble_internal_forces(0.0, false);
+    assemble_external_forces();
+    compute_accelerations_and_energies(0.0, false);
+    take_stored_energy_as_reference();
+  }
+
+  template <int dim>
+  void ExplicitDynamics<dim>::Implementation::setup_cells()
+  {
+    std::vector<types::global_dof_index> dofs(dofs_per_cell);
+    DistributedVector lumped_mass(partitioner);
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          cell->get_dof_indices(dofs);
+          cell_active_index.push_back(cell->active_cell_index());
+          double x[n_vertices][dim];
+          for (unsigned int v = 0; v < n_vertices; ++v)
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                const unsigned int local = partitioner->global_to_local(dofs[fe.component_to_system_index(d, v)]);
+                cell_dofs.push_back(local);
+                x[v][d] = cell->vertex(v)[d];
+                reference_position.local_element(local) = x[v][d];
+              }
+          for (unsigned int q = 0; q < n_points; ++q)
+            {
+              double jacobian[dim][dim] = {}, inverse[dim][dim];
+              Point<dim> position;
+              for (unsigned int v = 0; v < n_vertices; ++v)
+                for (unsigned int i = 0; i < dim; ++i)
+                  {
+                    position[i] += tables.value[q][v] * x[v][i];
+                    for (unsigned int j = 0; j < dim; ++j)
+                      jacobian[i][j] += x[v][i] * tables.gradient[q][v][j];
+                  }
+              const double det = invert<dim>(jacobian, inverse);
+              AssertThrow(det > 0.0, ExcMessage("The mesh has a cell with non-positive Jacobian determinant"));
+              const double volume = det * tables.weight * (axisymmetric ? 2.0 * numbers::PI * position[0] : 1.0);
+              reference_volume.push_back(volume);
+              point_position.push_back(position);
+              // Row-sum lumping of the consistent mass: positive on the axis too,
+              // where nodal (Lobatto) quadrature would give zero in the axisymmetric case.
+              const unsigned int first = cell_dofs.size() - dofs_per_cell;
+              for (unsigned int v = 0; v < n_vertices; ++v)
+                for (unsigned int d = 0; d < dim; ++d)
+                  lumped_mass.local_element(cell_dofs[first + v * dim + d]) +=
+                    parameters.density * tables.value[q][v] * volume;
+            }
+        }
+    states.resize(reference_volume.size());
+    current_volume = reference_volume;
+    lumped_mass.compress(VectorOperation::add);
+    reference_position.update_ghost_values();
+    for (unsigned int i = 0; i < n_owned_dofs; ++i)
+      mass[i] = lumped_mass.local_element(i);
+  }
+
+  template <int dim>
+  void ExplicitDynamics<dim>::Implementation::setup_nodes()
+  {
+    std::vector<char> seen(n_owned_dofs, 0);
+    for (unsigned int c = 0; c < cell_active_index.size(); ++c)
+      for (unsigned int v = 0; v < n_vertices; ++v)
+        {
+          const unsigned int first = cell_dofs[(c * n_vertices + v) * dim];
+          if (first >= n_owned_dofs || seen[first])
+            continue;
+          seen[first] = 1;
+          std::array<unsigned int, dim> dofs;
+          for (unsigned int d = 0; d < dim; ++d)
+            dofs[d] = cell_dofs[(c * n_vertices + v) * dim + d];
+          node_dofs.push_back(dofs);
+          // Gravity on the row-sum lumped mass is the consistent body force, so a
+          // geostatic stress integrated with the same Gauss rule balances it exactly.
+          gravity_force[dofs[dim - 1]] = -mass[dofs[dim - 1]] * parameters.gravity;
+        }
+  }
+
+  template <int dim>
+  void ExplicitDynamics<dim>::Implementation::setup_boundaries()
+  {
+    const MappingQ<dim> mapping(1);
+    const QGauss<dim - 1> face_quadrature(2);
+    FEFaceValues<dim> face_values(mapping, fe, face_quadrature,
+                                  update_values | update_JxW_values | update_normal_vectors |
+                                    update_quadrature_points);
+    std::vector<types::global_dof_index> dofs(dofs_per_cell);
+    DistributedVector constraint_count(partitioner);
+    std::array<DistributedVector, dim> damping;
+    for (auto &vector : damping)
+      vector.reinit(partitioner);
+
+    const double rho = parameters.density;
+    const double normal_impedance = std::sqrt(rho * p_wave_modulus);
+    const double tangential_impedance = std::sqrt(rho * shear_modulus);
+
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        for (const unsigned int f : cell->face_indices())
+          if (cell->face(f)->at_boundary())
+            {
+              const types::boundary_id id = cell->face(f)->boundary_id();
+              const bool fixed = contains(parameters.fixed_boundary_ids, id);
+              const bool roller = contains(parameters.roller_boundary_ids, id);
+              const bool absorbing = contains(parameters.absorbing_boundary_ids, id);
+              if (!fixed && !roller && !absorbing)
+                continue;
+              face_values.reinit(cell, f);
+              cell->get_dof_indices(dofs);
+              const unsigned int roller_axis = roller ? normal_axis<dim>(face_values.normal_vector(0), id) : dim;
+              for (unsigned int i = 0; i < dofs_per_cell; ++i)
+                {
+                  const unsigned int component = fe.system_to_component_index(i).first;
+                  if (!fe.has_support_on_face(i, f))
+                    continue;
+                  const unsigned int local = partitioner->global_to_local(dofs[i]);
+                  if (fixed || component == roller_axis)
+                    constraint_count.local_element(local) += 1.0;
+                  if (absorbing)
+                    for (unsigned int q = 0; q < face_quadrature.size(); ++q)
+                      {
+                        const Tensor<1, dim> n = face_values.normal_vector(q);
+                        const double area = face_values.JxW(q) * face_values.shape_value(i, q) *
+                                            (axisymmetric ? 2.0 * numbers::PI * face_values.quadrature_point(q)[0]
+                                                          : 1.0);
+                        for (unsigned int j = 0; j < dim; ++j)
+                          damping[j].local_element(local) +=
+                            area * (normal_impedance * n[component] * n[j] +
+                                    tangential_impedance * ((component == j ? 1.0 : 0.0) - n[component] * n[j]));
+                      }
+                }
+            }
+    constraint_count.compress(VectorOperation::add);
+    for (auto &vector : damping)
+      vector.compress(VectorOperation::add);
+
+    double extent = 0.0;
+    for (const auto &vertex : triangulation.get_vertices())
+      extent = std::max(extent, vertex.norm());
+    const double axis_tolerance = 1e-10 * Utilities::MPI::max(extent, communicator);
+    for (unsigned int i = 0; i < n_owned_dofs; ++i)
+      constrained[i] = constraint_count.local_element(i) > 0.0;
+    for (const auto &dofs : node_dofs)
+      {
+        if (axisymmetric && std::abs(reference_position.local_element(dofs[0])) <= axis_tolerance)
+          constrained[dofs[0]] = 1;
+        Tensor<2, dim> block;
+        for (unsigned int i = 0; i < dim; ++i)
+          for (unsigned int j = 0; j < dim; ++j)
+            block[i][j] = damping[j].local_element(dofs[i]);
+        if (block.norm() > 0.0)
+          {
+            absorbing_nodes.push_back(&dofs - node_dofs.data());
+            absorbing_damping.push_back(block);
+          }
+      }
+  }
+
+  template <int dim>
+  std::vector<typename ExplicitDynamics<dim>::Implementation::FacePoint>
+  ExplicitDynamics<dim>::Implementation::collect_face_points(
+    const std::vector<types::boundary_id> &boundary_ids) const
+  {
+    const MappingQ<dim> mapping(1);
+    const QGauss<dim - 1> face_quadrature(2);
+    FEFaceValues<dim> face_values(mapping, fe, face_quadrature,
+                                  update_values | update_JxW_values | update_normal_vectors |
+                                    update_quadrature_points);
+    std::vector<FacePoint> points;
+    unsigned int c = 0;
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary() && contains(boundary_ids, cell->face(f)->boundary_id()))
+              {
+                face_values.reinit(cell, f);
+                for (unsigned int q = 0; q < face_quadrature.size(); ++q)
+                  {
+                    FacePoint point;
+                    point.position = face_values.quadrature_point(q);
+                    point.normal = face_values.normal_vector(q);
+                    point.area =
+                      face_values.JxW(q) * (axisymmetric ? 2.0 * numbers::PI * point.position[0] : 1.0);
+                    std::copy(cell_dofs.begin() + c * dofs_per_cell, cell_dofs.begin() + (c + 1) * dofs_per_cell,
+                              point.dofs.begin());
+                    for (unsigned int v = 0; v < n_vertices; ++v)
+                      point.shape_value[v] = face_values.shape_value(fe.component_to_system_index(0, v), q);
+                    points.push_back(point);
+                  }
+              }
+          ++c;
+        }
+    return points;
+  }
+
+  template <int dim>
+  void ExplicitDynamics<dim>::Implementation::assemble_internal_forces(const double time_step,
+                                                                       const bool update_material)
+  {
+    internal_force = 0.0;
+    const double rho0 = parameters.density;
+    const double c_linear = parameters.linear_bulk_viscosity;
+    const double c_quadratic = parameters.quadratic_bulk_viscosity;
+    double smallest_step = std::numeric_limits<double>::max();
+    double elastic = 0.0, plastic = 0.0;
+
+    const unsigned int n_cells = cell_active_index.size();
+    for (unsigned int c = 0; c < n_cells; ++c)
+      {
+        const unsigned int *dofs = &cell_dofs[c * dofs_per_cell];
+        double x[n_vertices][dim], du[n_vertices][dim], force[n_vertices][dim] = {};
+        for (unsigned int v = 0; v < n_vertices; ++v)
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              const unsigned int k = dofs[v * dim + d];
+              x[v][d] = reference_position.local_element(k) + displacement.local_element(k);
+              du[v][d] = time_step * velocity.local_element(k);
+            }
+
+        for (unsigned int q = 0; q < n_points; ++q)
+          {
+            const unsigned int point = c * n_points + q;
+            double jacobian[dim][dim] = {}, inverse[dim][dim];
+            Point<dim> position;
+            double du_at_point[dim] = {};
+            for (unsigned int v = 0; v < n_vertices; ++v)
+              for (unsigned int i = 0; i < dim; ++i)
+                {
+                  position[i] += tables.value[q][v] * x[v][i];
+                  du_at_point[i] += tables.value[q][v] * du[v][i];
+                  for (unsigned int j = 0; j < dim; ++j)
+                    jacobian[i][j] += x[v][i] * tables.gradient[q][v][j];
+                }
+            const double det = invert<dim>(jacobian, inverse);
+            point_position[point] = position;
+
+            double gradient[n_vertices][dim];
+            double inverse_norm_squared = 0.0;
+            for (unsigned int i = 0; i < dim; ++i)
+              for (unsigned int j = 0; j < dim; ++j)
+                inverse_norm_squared += inverse[i][j] * inverse[i][j];
+            for (unsigned int v = 0; v < n_vertices; ++v)
+              for (unsigned int i = 0; i < dim; ++i)
+                {
+                  gradient[v][i] = 0.0;
+                  for (unsigned int j = 0; j < dim; ++j)
+                    gradient[v][i] += tables.gradient[q][v][j] * inverse[j][i];
+                }
+
+            const double radius = axisymmetric ? position[0] : 1.0;
+            const double volume = det * tables.weight * (axisymmetric ? 2.0 * numbers::PI * radius : 1.0);
+            current_volume[point] = volume;
+            AssertThrow(det > 0.0, ExcMessage("An element turned inside out (non-positive Jacobian) at t = " +
+                                              std::to_string(current_time) + " s"));
+
+            // grad(du) on the new configuration
+            double increment[dim][dim] = {};
+            for (unsigned int v = 0; v < n_vertices; ++v)
+              for (unsigned int i = 0; i < dim; ++i)
+                for (unsigned int j = 0; j < dim; ++j)
+                  increment[i][j] += du[v][i] * gradient[v][j];
+            const double hoop_increment = axisymmetric ? du_at_point[0] / radius : 0.0;
+            double volumetric_increment = hoop_increment;
+            for (unsigned int i = 0; i < dim; ++i)
+              volumetric_increment += increment[i][i];
+
+            materials::MaterialPointState &state = states[point];
+            if (update_material)
+              {
+                // The material wants grad(du) on the midpoint configuration x - du/2:
+                // H_mid = H_new (I - H_new / 2)^{-1}, exact for the bilinear map.
+                double shift[dim][dim], shift_inverse[dim][dim];
+                for (unsigned int i = 0; i < dim; ++i)
+                  for (unsigned int j = 0; j < dim; ++j)
+                    shift[i][j] = (i == j ? 1.0 : 0.0) - 0.5 * increment[i][j];
+                invert<dim>(shift, shift_inverse);
+                Tensor<2, 3> midpoint_increment;
+                for (unsigned int i = 0; i < dim; ++i)
+                  for (unsigned int j = 0; j < dim; ++j)
+                    for (unsigned int k = 0; k < dim; ++k)
+                      midpoint_increment[i][j] += increment[i][k] * shift_inverse[k][j];
+                if (axisymmetric)
+                  midpoint_increment[2][2] = du_at_point[0] / (radius - 0.5 * du_at_point[0]);
+                plastic += material.update(midpoint_increment, state).plastic_dissipation * volume;
+              }
+            const SymmetricTensor<2, 3> &stress = state.stress;
+
+            const double density = rho0 * reference_volume[point] / volume;
+            const double wave_speed = std::sqrt(p_wave_modulus / density);
+            // Q1 with lumped mass is stable up to dt = 1 / (c |J^{-1}|_F): h / c in 1D, h / (c sqrt(dim)) on squares.
+            const double length = 1.0 / std::sqrt(inverse_norm_squared);
+            double viscous_pressure = 0.0, viscous_speed = 0.0;
+            if (time_step > 0.0 && volumetric_increment < 0.0)
+              {
+                const double rate = volumetric_increment / time_step;
+                viscous_pressure = density * length * (c_quadratic * length * rate * rate - c_linear * wave_speed * rate);
+                viscous_speed = c_linear * wave_speed - c_quadratic * length * rate;
+              }
+            smallest_step = std::min(smallest_step, length / (viscous_speed + std::sqrt(viscous_speed * viscous_speed +
+                                                                                        wave_speed * wave_speed)));
+
+            for (unsigned int v = 0; v < n_vertices; ++v)
+              for (unsigned int i = 0; i < dim; ++i)
+                {
+                  double traction = -viscous_pressure * gradient[v][i];
+                  for (unsigned int j = 0; j < dim; ++j)
+                    traction += stress[i][j] * gradient[v][j];
+                  force[v][i] += traction * volume;
+                }
+            if (axisymmetric)
+              for (unsigned int v = 0; v < n_vertices; ++v)
+                force[v][0] += (stress[2][2] - viscous_pressure) * tables.value[q][v] / radius * volume;
+
+            const double mean = trace(stress) / 3.0;
+            const SymmetricTensor<2, 3> shear_part = deviator(stress);
+            elastic += 0.5 * (mean * mean / bulk_modulus + shear_part * shear_part / (2.0 * shear_modulus)) * volume;
+          }
+
+        for (unsigned int v = 0; v < n_vertices; ++v)
+          for (unsigned int d = 0; d < dim; ++d)
+            internal_force.local_element(dofs[v * dim + d]) += force[v][d];
+      }
+    internal_force.compress(VectorOperation::add);
+    stable_step = parameters.cfl_safety_factor * Utilities::MPI::min(smallest_step, communicator);
+    local_elastic_energy = elastic;
+    local_plastic_work = plastic;
+  }
+
+  template <int dim>
+  void ExplicitDynamics<dim>::Implementation::assemble_external_forces()
+  {
+    external_force = 0.0;
+    for (const auto &[points, traction] : tractions)
+      for (const FacePoint &point : points)
+        {
+          const Tensor<1, dim> t = traction(current_time, point.position);
+          for (unsigned int v = 0; v < n_vertices; ++v)
+            for (unsigned int d = 0; d < dim; ++d)
+              external_force.local_element(point.dofs[v * dim + d]) += point.shape_value[v] * t[d] * point.area;
+        }
+    external_force.compress(VectorOperation::add);
+
+    if (nodal_force_callback)
+      {
+        const unsigned int n_nodes = node_dofs.size();
+        callback_positions.resize(n_nodes);
+        callback_velocities.resize(n_nodes);
+        callback_forces.assign(n_nodes, Tensor<1, dim>());
+        for (unsigned int n = 0; n < n_nodes; ++n)
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              const unsigned int k = node_dofs[n][d];
+              callback_positions[n][d] = reference_position.local_element(k) + displacement.local_element(k);
+              callback_velocities[n][d] = velocity.local_element(k);
+            }
+        nodal_force_callback(current_time, callback_positions, callback_velocities, callback_forces);
+        for (unsigned int n = 0; n < n_nodes; ++n)
+          for (unsigned int d = 0; d < dim; ++d)
+            external_force.local_element(node_dofs[n][d]) += callback_forces[n][d];
+      }
+  }
+
+  template <int dim>
+  void ExplicitDynamics<dim>::Implementation::compute_accelerations_and_energies(const double time_step,
+                                                                                 const bool accumulate_work)
+  {
+    absorbing_force.assign(n_owned_dofs, 0.0);
+    for (unsigned int a = 0; a < absorbing_nodes.size(); ++a)
+      {
+        const auto &dofs = node_dofs[absorbing_nodes[a]];
+        for (unsigned int i = 0; i < dim; ++i)
+          for (unsigned int j = 0; j < dim; ++j)
+            absorbing_force[dofs[i]] -= absorbing_damping[a][i][j] * velocity.local_element(dofs[j]);
+      }
+
+    // internal, external, gravity, absorbed, kinetic, elastic, plastic
+    std::array<double, 7> sums = {};
+    for (unsigned int i = 0; i < n_owned_dofs; ++i)
+      {
+        const double v = velocity.local_element(i);
+        const double f_int = internal_force.local_element(i);
+        const double f_ext = external_force.local_element(i) + support_force[i];
+        if (accumulate_work)
+          {
+            const double du = time_step * v;
+            sums[0] += 0.5 * du * (f_int + previous_internal_force[i]);
+            sums[1] += 0.5 * du * (f_ext + previous_external_force[i]);
+            sums[2] += du * gravity_force[i];
+            sums[3] -= time_step * v * absorbing_force[i];
+          }
+        previous_internal_force[i] = f_int;
+        previous_external_force[i] = f_ext;
+        acceleration[i] = constrained[i] ? 0.0 : (f_ext + gravity_force[i] + absorbing_force[i] - f_int) / mass[i];
+        const double full_step_velocity = v + 0.5 * time_step * acceleration[i];
+        sums[4] += 0.5 * mass[i] * full_step_velocity * full_step_velocity;
+      }
+    sums[5] = local_elastic_energy;
+    sums[6] = local_plastic_work;
+    std::array<double, 7> totals;
+    MPI_Allreduce(sums.data(), totals.data(), sums.size(), MPI_DOUBLE, MPI_SUM, communicator);
+    energy.internal_work += totals[0];
+    energy.external_work += totals[1];
+    energy.gravity_work += totals[2];
+    energy.absorbed += totals[3];
+    energy.kinetic = totals[4];
+    energy.elastic_energy_change = totals[5] - initial_elastic_energy;
+    energy.plastic_dissipation += totals[6];
+  }
+
+  template <int dim>
+  ExplicitDynamics<dim>::ExplicitDynamics(const Triangulation<dim, dim> &triangulation,
+                                          const ExplicitDynamicsParameters &parameters,
+                                          const materials::MohrCoulombParameters &soil)
+    : impl(std::make_unique<Implementation>(triangulation, parameters, soil))
+  {}
+
+  template <int dim>
+  ExplicitDynamics<dim>::~ExplicitDynamics() = default;
+
+  template <int dim>
+  void ExplicitDynamics<dim>::set_geostatic_stress(const double k0)
+  {
+    Implementation &m = *impl;
+    if (m.steps > 0)
+      throw std::logic_error("set_geostatic_stress() must come before the first step");
+    if (!(k0 > 0.0 && k0 <= 1.0))
+      throw std::invalid_argument("K0 = " + std::to_string(k0) + " is outside the allowed range (0, 1]");
+    double top = -std::numeric_limits<double>::max();
+    for (const auto &vertex : m.triangulation.get_vertices())
+      top = std::max(top, vertex[dim - 1]);
+    top = Utilities::MPI::max(top, m.communicator);
+
+    const double unit_weight = m.parameters.density * m.parameters.gravity;
+    auto geostatic = [&](const Point<dim> &p) {
+      SymmetricTensor<2, 3> stress;
+      const double vertical = -unit_weight * (top - p[dim - 1]);
+      for (unsigned int d = 0; d < 3; ++d)
+        stress[d][d] = k0 * vertical;
+      stress[dim - 1][dim - 1] = vertical;
+      return stress;
+    };
+    for (unsigned int p = 0; p < m.states.size(); ++p)
+      m.states[p].stress = geostatic(m.point_position[p]);
+
+    // The far soil beyond a dashpot boundary keeps carrying the initial stress.
+    typename Implementation::DistributedVector support(m.partitioner);
+    for (const auto &point : m.collect_face_points(m.parameters.absorbing_boundary_ids))
+      {
+        const SymmetricTensor<2, 3> stress = geostatic(point.position);
+        for (unsigned int v = 0; v < Implementation::n_vertices; ++v)
+          for (unsigned int d = 0; d < dim; ++d)
+            support.local_element(point.dofs[v * dim + d]) +=
+              point.shape_value[v] * stress[d][d] * point.normal[d] * point.area;
+      }
+    support.compress(VectorOperation::add);
+    for (unsigned int i = 0; i < m.n_owned_dofs; ++i)
+      m.support_force[i] = support.local_element(i);
+
+    m.assemble_internal_forces(0.0, false);
+    m.compute_accelerations_and_energies(0.0, false);
+    m.take_stored_energy_as_reference();
+  }
+
+  template <int dim>
+  void ExplicitDynamics<dim>::set_velocity(const VectorFunction &velocity)
+  {
+    Implementation &m = *impl;
+    if (m.steps > 0)
+      throw std::logic_error("set_velocity() must come before the first step");
+    for (const auto &dofs : m.node_dofs)
+      {
+        Point<dim> p;
+        for (unsigned int d = 0; d < dim; ++d)
+          p[d] = m.reference_position.local_element(dofs[d]);
+        const Tensor<1, dim> value = velocity(p);
+        for (unsigned int d = 0; d < dim; ++d)
+          m.velocity.local_element(dofs[d]) = m.constrained[dofs[d]] ? 0.0 : value[d];
+      }
+    m.velocity.update_ghost_values();
+    m.compute_accelerations_and_energies(0.0, false);
+    m.energy.initial_kinetic = m.energy.kinetic;
+  }
+
+  template <int dim>
+  void ExplicitDynamics<dim>::add_boundary_traction(const types::boundary_id boundary_id,
+                                                    const TractionFunction &traction)
+  {
+    Implementation &m = *impl;
+    m.tractions.emplace_back(m.collect_face_points({boundary_id}), traction);
+    m.assemble_external_forces();
+    m.compute_accelerations_and_energies(0.0, false);
+  }
+
+  template <int dim>
+  void ExplicitDynamics<dim>::set_nodal_force_callback(const NodalForceCallback &callback)
+  {
+    impl->nodal_force_callback = callback;
+  }
+
+  template <int dim>
+  double ExplicitDynamics<dim>::stable_time_step() const
+  {
+    return impl->stable_step;
+  }
+
+  template <int dim>
+  void ExplicitDynamics<dim>::advance()
+  {
+    advance(impl->stable_step);
+  }
+
+  template <int dim>
+  void ExplicitDynamics<dim>::advance(const double time_step)
+  {
+    Implementation &m = *impl;
+    if (!(time_step > 0.0 && time_step <= m.stable_step * (1.0 + 1e-12)))
+      {
+        std::ostringstream message;
+        message << "time step = " << time_step << " s is outside the allowed range (0, " << m.stable_step
+                << "] s (the stable step of the current mesh)";
+        throw std::invalid_argument(message.str());
+      }
+    const double velocity_step = 0.5 * (m.previous_time_step + time_step);
+    for (unsigned int i = 0; i < m.n_owned_dofs; ++i)
+      {
+        double &v = m.velocity.local_element(i);
+        v = m.constrained[i] ? 0.0 : v + velocity_step * m.acceleration[i];
+        m.displacement.local_element(i) += time_step * v;
+      }
+    m.velocity.update_ghost_values();
+    m.displacement.update_ghost_values();
+    m.current_time += time_step;
+    ++m.steps;
+
+    m.assemble_internal_forces(time_step, true);
+    m.assemble_external_forces();
+    m.compute_accelerations_and_energies(time_step, true);
+    m.previous_time_step = time_step;
+  }
+
+  template <int dim>
+  double ExplicitDynamics<dim>::time() const
+  {
+    return impl->current_time;
+  }
+
+  template <int dim>
+  unsigned int ExplicitDynamics<dim>::step_number() const
+  {
+    return impl->steps;
+  }
+
+  template <int dim>
+  EnergyBalance ExplicitDynamics<dim>::energy_balance() const
+  {
+    return impl->energy;
+  }
+
+  namespace
+  {
+    /// The value at the owned node nearest to `point` over all ranks (collective).
+    template <int dim>
+    Tensor<1, dim> value_at_nearest_node(const std::vector<std::array<unsigned int, dim>> &node_dofs,
+                                         const LinearAlgebra::distributed::Vector<double> &reference_position,
+                                         const LinearAlgebra::distributed::Vector<double> &field,
+                                         const Point<dim> &point, const MPI_Comm communicator)
+    {
+      double best = std::numeric_limits<double>::max();
+      Tensor<1, dim> value;
+      for (const auto &dofs : node_dofs)
+        {
+          Point<dim> p;
+          for (unsigned int d = 0; d < dim; ++d)
+            p[d] = reference_position.local_element(dofs[d]);
+          const double distance = p.distance(point);
+          if (distance < best)
+            {
+              best = distance;
+              for (unsigned int d = 0; d < dim; ++d)
+                value[d] = field.local_element(dofs[d]);
+            }
+        }
+      struct
+      {
+        double distance;
+        int rank;
+      } mine{best, static_cast<int>(Utilities::MPI::this_mpi_process(communicator))}, winner{};
+      MPI_Allreduce(&mine, &winner, 1, MPI_DOUBLE_INT, MPI_MINLOC, communicator);
+      if (mine.rank != winner.rank)
+        value = Tensor<1, dim>();
+      return Utilities::MPI::sum(value, communicator);
+    }
+  } // namespace
+
+  template <int dim>
+  Tensor<1, dim> ExplicitDynamics<dim>::displacement_at(const Point<dim> &reference_point) const
+  {
+    return value_at_nearest_node<dim>(impl->node_dofs, impl->reference_position, impl->displacement,
+                                      reference_point, impl->communicator);
+  }
+
+  template <int dim>
+  Tensor<1, dim> ExplicitDynamics<dim>::velocity_at(const Point<dim> &reference_point) const
+  {
+    return value_at_nearest_node<dim>(impl->node_dofs, impl->reference_position, impl->velocity, reference_point,
+                                      impl->communicator);
+  }
+
+  template <int dim>
+  void ExplicitDynamics<dim>::for_each_quadrature_point(
+    const std::function<void(const Point<dim> &, const materials::MaterialPointState &)> &visit) const
+  {
+    for (unsigned int p = 0; p < impl->states.size(); ++p)
+      visit(impl->point_position[p], impl->states[p]);
+  }
+
+  template <int dim>
+  types::global_dof_index ExplicitDynamics<dim>::n_quadrature_points() const
+  {
+    return Utilities::MPI::sum<types::global_dof_index>(impl->states.size(), impl->communicator);
+  }
+
+  template <int dim>
+  void ExplicitDynamics<dim>::write_output(const std::string &directory, const std::string &basename,
+                                           const unsigned int frame)
+  {
+    Implementation &m = *impl;
+    DataOut<dim> data_out;
+    data_out.attach_dof_handler(m.dof_handler);
+    const std::vector<DataComponentInterpretation::DataComponentInterpretation> vector_field(
+      dim, DataComponentInterpretation::component_is_part_of_vector);
+    data_out.add_data_vector(m.displacement, std::vector<std::string>(dim, "displacement"),
+                             DataOut<dim>::type_dof_data, vector_field);
+    data_out.add_data_vector(m.velocity, std::vector<std::string>(dim, "velocity"), DataOut<dim>::type_dof_data,
+                             vector_field);
+
+    const std::vector<std::string> axis_names = dim == 2 ? std::vector<std::string>{"r", "z", "theta"}
+                                                         : std::vector<std::string>{"x", "y", "z"};
+    std::vector<std::pair<unsigned int, unsigned int>> stress_components = {{0, 0}, {1, 1}, {2, 2}, {0, 1}};
+    if (dim == 3)
+      stress_components.insert(stress_components.end(), {{0, 2}, {1, 2}});
+    const unsigned int n_stress = stress_components.size();
+    std::vector<std::string> names;
+    for (const auto &[i, j] : stress_components)
+      names.push_back("stress_" + axis_names[i] + axis_names[j]);
+    names.insert(names.end(),
+                 {"mean_stress", "von_mises_stress", "equivalent_plastic_strain", "yielding_now", "density"});
+
+    const unsigned int n_cells = m.triangulation.n_active_cells();
+    std::vector<Vector<float>> cell_fields(names.size(), Vector<float>(n_cells));
+    constexpr unsigned int n_points = Implementation::n_points;
+    for (unsigned int c = 0; c < m.cell_active_index.size(); ++c)
+      {
+        const unsigned int index = m.cell_active_index[c];
+        for (unsigned int q = 0; q < n_points; ++q)
+          {
+            const unsigned int p = c * n_points + q;
+            const auto &state = m.states[p];
+            for (unsigned int k = 0; k < n_stress; ++k)
+              cell_fields[k][index] += state.stress[stress_components[k].first][stress_components[k].second] / n_points;
+            const SymmetricTensor<2, 3> s = deviator(state.stress);
+            cell_fields[n_stress][index] += trace(state.stress) / 3.0 / n_points;
+            cell_fields[n_stress + 1][index] += std::sqrt(1.5 * (s * s)) / n_points;
+            cell_fields[n_stress + 2][index] += state.equivalent_plastic_strain / n_points;
+            cell_fields[n_stress + 3][index] += (state.yielded_in_step ? 1.0 : 0.0) / n_points;
+          }
+      }
+    // Mass is conserved, so the density follows from the volume change of the cell.
+    for (unsigned int c = 0; c < m.cell_active_index.size(); ++c)
+      {
+        double current = 0.0, reference = 0.0;
+        for (unsigned int q = 0; q < n_points; ++q)
+          {
+            reference += m.reference_volume[c * n_points + q];
+            current += m.current_volume[c * n_points + q];
+          }
+        cell_fields[n_stress + 4][m.cell_active_index[c]] = m.parameters.density * reference / current;
+      }
+    for (unsigned int k = 0; k < names.size(); ++k)
+      data_out.add_data_vector(cell_fields[k], names[k], DataOut<dim>::type_cell_data);
+    data_out.build_patches();
+
+    const std::string pvtu = data_out.write_vtu_with_pvtu_record(directory + "/", basename, frame, m.communicator, 4);
+    m.pvd_records.emplace_back(m.current_time, pvtu);
+    if (Utilities::MPI::this_mpi_process(m.communicator) == 0)
+      write_file_atomically(directory + "/" + basename + ".pvd",
+                            [&](std::ostream &out) { DataOutBase::write_pvd_record(out, m.pvd_records); });
+
+    DataOutBase::DataOutFilter filter(DataOutBase::DataOutFilterFlags(true, true));
+    data_out.write_filtered_data(filter);
+    const std::string h5 = basename + "_" + Utilities::int_to_string(frame, 4) + ".h5";
+    data_out.write_hdf5_parallel(filter, directory + "/" + h5, m.communicator);
+    m.xdmf_entries.push_back(data_out.create_xdmf_entry(filter, h5, m.current_time, m.communicator));
+    data_out.write_xdmf_file(m.xdmf_entries, directory + "/" + basename + ".xdmf", m.communicator);
+  }
+
+  template class ExplicitDynamics<2>;
+  template class ExplicitDynamics<3>;
+} // namespace penetrator::solver

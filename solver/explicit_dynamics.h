@@ -1,0 +1,112 @@
+#pragma once
+
+#include <deal.II/base/point.h>
+#include <deal.II/base/tensor.h>
+#include <deal.II/base/types.h>
+
+#include "materials/mohr_coulomb.h"
+#include "solver/energy_balance.h"
+#include "solver/explicit_dynamics_parameters.h"
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace dealii
+{
+  template <int dim, int spacedim>
+  class Triangulation;
+}
+
+namespace penetrator::solver
+{
+  /**
+   * Explicit dynamic finite-element engine for the soil: updated Lagrangian,
+   * Q1 elements with 2^dim Gauss points, row-sum lumped mass, central
+   * differences with the stable time step recomputed from the current mesh.
+   *
+   * dim = 2 is the axisymmetric r-z half-plane (coordinate 0 = r >= 0,
+   * coordinate 1 = z up, integrals weighted by 2 pi r, hoop strain u_r / r,
+   * u_r = 0 on the axis); dim = 3 is Cartesian with z the last coordinate.
+   * Gravity acts in -z.
+   *
+   * One step (DESIGN.md): half-step velocities and new positions; at every
+   * quadrature point of the new configuration the increment gradient, the
+   * Mohr-Coulomb update and the internal force; external nodal forces
+   * (tractions, a hook for contact); dashpot forces from the half-step
+   * velocities; accelerations from the lumped mass; energies with the same
+   * midpoint rule.
+   *
+   * The mesh comes from outside (serial or parallel::distributed
+   * triangulation); it must stay alive as long as this object. Every public
+   * member function is collective over the triangulation's communicator.
+   */
+  template <int dim>
+  class ExplicitDynamics
+  {
+  public:
+    using VectorFunction = std::function<dealii::Tensor<1, dim>(const dealii::Point<dim> &)>;
+    using TractionFunction = std::function<dealii::Tensor<1, dim>(double time, const dealii::Point<dim> &)>;
+    /**
+     * The place for contact and driven bodies: called once per step after the
+     * internal forces with the locally owned nodes' current positions x^{n+1}
+     * and half-step velocities v^{n+1/2}; fills `forces` (N, zero on entry)
+     * with external nodal forces. Their work enters the energy balance.
+     */
+    using NodalForceCallback = std::function<void(double time,
+                                                  const std::vector<dealii::Point<dim>> &positions,
+                                                  const std::vector<dealii::Tensor<1, dim>> &velocities,
+                                                  std::vector<dealii::Tensor<1, dim>> &forces)>;
+
+    ExplicitDynamics(const dealii::Triangulation<dim, dim> &triangulation,
+                     const ExplicitDynamicsParameters &parameters,
+                     const materials::MohrCoulombParameters &soil);
+    ~ExplicitDynamics();
+    ExplicitDynamics(const ExplicitDynamics &) = delete;
+    ExplicitDynamics &operator=(const ExplicitDynamics &) = delete;
+
+    /**
+     * Geostatic stress sigma_zz = -rho g (z_top - z), horizontal stresses
+     * K0 sigma_zz, with z_top the highest point of the mesh; the dashpot
+     * boundaries get the matching support tractions so that the state is in
+     * discrete equilibrium with gravity from the first step.
+     */
+    void set_geostatic_stress(double k0);
+    void set_velocity(const VectorFunction &velocity);
+    void add_boundary_traction(dealii::types::boundary_id boundary_id, const TractionFunction &traction);
+    void set_nodal_force_callback(const NodalForceCallback &callback);
+
+    /// Stable time step of the current configuration (s), safety factor included.
+    double stable_time_step() const;
+    /// One explicit step of length stable_time_step().
+    void advance();
+    /// One explicit step of the given length (s); it must not exceed the stable one.
+    void advance(double time_step);
+
+    double time() const;
+    unsigned int step_number() const;
+    EnergyBalance energy_balance() const;
+
+    /// Displacement / velocity of the mesh node nearest to `reference_point` (reference configuration).
+    dealii::Tensor<1, dim> displacement_at(const dealii::Point<dim> &reference_point) const;
+    dealii::Tensor<1, dim> velocity_at(const dealii::Point<dim> &reference_point) const;
+
+    /// Visits the locally owned quadrature points: current position and material state.
+    void for_each_quadrature_point(
+      const std::function<void(const dealii::Point<dim> &position, const materials::MaterialPointState &state)>
+        &visit) const;
+    dealii::types::global_dof_index n_quadrature_points() const;
+
+    /**
+     * Writes frame `frame` of the series `basename` into `directory`:
+     * basename_NNNN.pvtu with its .vtu pieces, the updated basename.pvd, and
+     * the same fields as basename_NNNN.h5 with the series basename.xdmf.
+     */
+    void write_output(const std::string &directory, const std::string &basename, unsigned int frame);
+
+  private:
+    struct Implementation;
+    std::unique_ptr<Implementation> impl;
+  };
+} // namespace penetrator::solver

@@ -1,0 +1,100 @@
+#include "solver/explicit_dynamics_parameters.h"
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/utilities.h>
+
+#include <algorithm>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace penetrator::solver
+{
+  namespace
+  {
+    std::vector<dealii::types::boundary_id> parse_id_list(const std::string &text)
+    {
+      std::vector<dealii::types::boundary_id> ids;
+      for (const int id : dealii::Utilities::string_to_int(dealii::Utilities::split_string_list(text)))
+        ids.push_back(static_cast<dealii::types::boundary_id>(id));
+      return ids;
+    }
+
+    void require_range(const char *entry, const double value, const double low, const double high,
+                       const char *range_text)
+    {
+      if (!(value > low && value <= high))
+        {
+          std::ostringstream message;
+          message << entry << " = " << value << " is outside the allowed range " << range_text;
+          throw std::invalid_argument(message.str());
+        }
+    }
+  } // namespace
+
+  void ExplicitDynamicsParameters::declare_parameters(dealii::ParameterHandler &prm)
+  {
+    using dealii::Patterns::Double;
+    using dealii::Patterns::Integer;
+    using dealii::Patterns::List;
+    prm.enter_subsection("Time stepping");
+    prm.declare_entry("CFL safety factor", "0.8", Double(0.0, 1.0),
+                      "Time step as a fraction of the central-difference stability limit "
+                      "(smallest current element size over the P-wave speed); dimensionless, in (0, 1].");
+    prm.declare_entry("Linear bulk viscosity", "0.06", Double(0.0),
+                      "Coefficient of the bulk viscosity pressure linear in the volumetric strain rate; "
+                      "dimensionless, >= 0 (0 switches it off).");
+    prm.declare_entry("Quadratic bulk viscosity", "1.5", Double(0.0),
+                      "Coefficient of the bulk viscosity pressure quadratic in the volumetric strain rate; "
+                      "dimensionless, >= 0 (0 switches it off).");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Boundary conditions");
+    prm.declare_entry("Fixed boundary ids", "", List(Integer(0, 255)),
+                      "Comma-separated mesh boundary ids on which all displacement components are zero.");
+    prm.declare_entry("Roller boundary ids", "", List(Integer(0, 255)),
+                      "Comma-separated mesh boundary ids on which the displacement normal to the face is "
+                      "zero; the faces must be normal to a coordinate axis.");
+    prm.declare_entry("Absorbing boundary ids", "", List(Integer(0, 255)),
+                      "Comma-separated mesh boundary ids carrying viscous Lysmer-Kuhlemeyer dashpots "
+                      "(normal rho c_p, tangential rho c_s) so that waves leave the domain.");
+    prm.leave_subsection();
+  }
+
+  void ExplicitDynamicsParameters::parse_parameters(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("Time stepping");
+    cfl_safety_factor = prm.get_double("CFL safety factor");
+    linear_bulk_viscosity = prm.get_double("Linear bulk viscosity");
+    quadratic_bulk_viscosity = prm.get_double("Quadratic bulk viscosity");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Boundary conditions");
+    fixed_boundary_ids = parse_id_list(prm.get("Fixed boundary ids"));
+    roller_boundary_ids = parse_id_list(prm.get("Roller boundary ids"));
+    absorbing_boundary_ids = parse_id_list(prm.get("Absorbing boundary ids"));
+    prm.leave_subsection();
+    validate();
+  }
+
+  void ExplicitDynamicsParameters::validate() const
+  {
+    require_range("Time stepping/CFL safety factor", cfl_safety_factor, 0.0, 1.0, "(0, 1]");
+    if (linear_bulk_viscosity < 0.0)
+      require_range("Time stepping/Linear bulk viscosity", linear_bulk_viscosity, 0.0, 1e300, "[0, inf)");
+    if (quadratic_bulk_viscosity < 0.0)
+      require_range("Time stepping/Quadratic bulk viscosity", quadratic_bulk_viscosity, 0.0, 1e300,
+                    "[0, inf)");
+    if (!(density > 0.0))
+      require_range("Soil/Density (kg/m^3)", density, 0.0, 1e300, "(0, inf) kg/m^3");
+    if (gravity < 0.0)
+      require_range("Gravity (m/s^2)", gravity, 0.0, 1e300, "[0, inf) m/s^2");
+
+    for (const auto *list : {&fixed_boundary_ids, &roller_boundary_ids})
+      for (const auto id : *list)
+        if (std::count(absorbing_boundary_ids.begin(), absorbing_boundary_ids.end(), id) > 0)
+          throw std::invalid_argument("Boundary conditions/Absorbing boundary ids: boundary id " +
+                                      std::to_string(id) +
+                                      " is also listed as fixed or roller; each id takes one condition");
+  }
+} // namespace penetrator::solver

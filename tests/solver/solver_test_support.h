@@ -1,0 +1,49 @@
+#pragma once
+
+#include "materials/mohr_coulomb_parameters.h"
+#include "solver/explicit_dynamics_parameters.h"
+
+#include <cmath>
+
+namespace penetrator::solver::testing
+{
+  constexpr double youngs_modulus = 20.0e6;
+  constexpr double poissons_ratio = 0.3;
+  constexpr double density = 1800.0;
+
+  /// Mohr-Coulomb soil that never yields in the tests' stress range (cohesion 1 TPa): linear elastic.
+  inline materials::MohrCoulombParameters elastic_soil()
+  {
+    materials::MohrCoulombParameters soil;
+    soil.youngs_modulus = youngs_modulus;
+    soil.poissons_ratio = poissons_ratio;
+    soil.cohesion = 1.0e12;
+    soil.friction_angle = 30.0 * M_PI / 180.0;
+    soil.dilatancy_angle = 0.0;
+    return soil;
+  }
+
+  inline double p_wave_modulus()
+  {
+    return youngs_modulus * (1.0 - poissons_ratio) / ((1.0 + poissons_ratio) * (1.0 - 2.0 * poissons_ratio));
+  }
+
+  inline double p_wave_speed() { return std::sqrt(p_wave_modulus() / density); }
+
+  /// No gravity, no bulk viscosity: the engine's undamped elastodynamics.
+  inline ExplicitDynamicsParameters undamped_parameters()
+  {
+    ExplicitDynamicsParameters parameters;
+    parameters.density = density;
+    parameters.gravity = 0.0;
+    parameters.linear_bulk_viscosity = 0.0;
+    parameters.quadratic_bulk_viscosity = 0.0;
+    return parameters;
+  }
+
+  /// Boundary ids of GridGenerator::subdivided_hyper_rectangle with colorize = true.
+  namespace boundary
+  {
+    constexpr unsigned int axis = 0, outer = 1, bottom = 2, top = 3;
+  }
+} // namespace penetrator::solver::testing
