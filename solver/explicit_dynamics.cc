@@ -156,6 +156,7 @@ namespace penetrator::solver
     void assemble_internal_forces(double time_step, bool update_material);
     void assemble_external_forces();
     void compute_accelerations_and_energies(double time_step, bool accumulate_work);
+    void update_absorbing_velocities(double velocity_step);
     /// The elastic energy of the current (initial) stress becomes the zero of elastic_energy_change.
     void take_stored_energy_as_reference()
     {
@@ -194,13 +195,19 @@ namespace penetrator::solver
     std::vector<FacePoint> absorbing_face_points;
     double local_elastic_energy = 0.0;
     double local_plastic_work = 0.0;
-    std::vector<double> absorbing_force;
+    /// Dashpot work of the last velocity update on this rank, not yet summed.
+    double pending_absorbed_energy = 0.0;
+    std::vector<Tensor<1, dim>> absorbing_velocity;
 
     /// Per owned node: its dofs (local indices).
     std::vector<std::array<unsigned int, dim>> node_dofs;
     /// Owned nodes with dashpots and their damping blocks (N s/m).
     std::vector<unsigned int> absorbing_nodes;
     std::vector<Tensor<2, dim>> absorbing_damping;
+
+    std::vector<unsigned int> driven_dofs;
+    std::function<double(double)> drive_velocity;
+    double drive_reaction = 0.0;
 
     std::vector<std::pair<std::vector<FacePoint>, TractionFunction>> tractions;
     NodalForceCallback nodal_force_callback;
@@ -618,14 +625,19 @@ namespace penetrator::solver
   void ExplicitDynamics<dim>::Implementation::compute_accelerations_and_energies(const double time_step,
                                                                                  const bool accumulate_work)
   {
-    absorbing_force.assign(n_owned_dofs, 0.0);
-    for (unsigned int a = 0; a < absorbing_nodes.size(); ++a)
+    // The drive supplies whatever force moves its nodes as prescribed; it enters
+    // as an external force on them.
+    double reaction = 0.0;
+    for (const unsigned int i : driven_dofs)
       {
-        const auto &dofs = node_dofs[absorbing_nodes[a]];
-        for (unsigned int i = 0; i < dim; ++i)
-          for (unsigned int j = 0; j < dim; ++j)
-            absorbing_force[dofs[i]] -= absorbing_damping[a][i][j] * velocity.local_element(dofs[j]);
+        const double dv = drive_velocity(current_time + 0.5 * time_step) - drive_velocity(current_time - 0.5 * time_step);
+        const double driven_acceleration = time_step > 0.0 ? dv / time_step : 0.0;
+        const double force = mass[i] * driven_acceleration + internal_force.local_element(i) -
+                             external_force.local_element(i) - support_force[i] - gravity_force[i];
+        external_force.local_element(i) += force;
+        reaction += force;
       }
+    drive_reaction = Utilities::MPI::sum(reaction, communicator);
 
     // internal, external, gravity, absorbed, kinetic, elastic, plastic
     std::array<double, 7> sums = {};
@@ -640,14 +652,19 @@ namespace penetrator::solver
             sums[0] += 0.5 * du * (f_int + previous_internal_force[i]);
             sums[1] += 0.5 * du * (f_ext + previous_external_force[i]);
             sums[2] += du * gravity_force[i];
-            sums[3] -= time_step * v * absorbing_force[i];
           }
         previous_internal_force[i] = f_int;
         previous_external_force[i] = f_ext;
-        acceleration[i] = constrained[i] ? 0.0 : (f_ext + gravity_force[i] + absorbing_force[i] - f_int) / mass[i];
-        const double full_step_velocity = v + 0.5 * time_step * acceleration[i];
-        sums[4] += 0.5 * mass[i] * full_step_velocity * full_step_velocity;
+        acceleration[i] = constrained[i] ? 0.0 : (f_ext + gravity_force[i] - f_int) / mass[i];
+        // Kinetic energy of central differences at a full step, 1/2 v^{n+1/2} M v^{n+3/2}
+        // with the next velocity predicted for an unchanged step: with the
+        // trapezoidal internal work it is exactly conserved for a linear
+        // elastic body, so the audit residual measures the physics, not the
+        // O((omega dt)^2) oscillation of a full-step velocity estimate.
+        sums[4] += 0.5 * mass[i] * v * (v + time_step * acceleration[i]);
       }
+    sums[3] = pending_absorbed_energy;
+    pending_absorbed_energy = 0.0;
     sums[5] = local_elastic_energy;
     sums[6] = local_plastic_work;
     std::array<double, 7> totals;
@@ -659,6 +676,47 @@ namespace penetrator::solver
     energy.kinetic = totals[4];
     energy.elastic_energy_change = totals[5] - initial_elastic_energy;
     energy.plastic_dissipation += totals[6];
+  }
+
+  template <int dim>
+  void ExplicitDynamics<dim>::Implementation::update_absorbing_velocities(const double velocity_step)
+  {
+    // The dashpot force acts with the mean of the old and new half-step
+    // velocities, (M + dt/2 C) v_new = (M - dt/2 C) v_old + dt f: unconditionally
+    // stable, whereas a dashpot lagging by half a step made the corner nodes
+    // (two dashpot faces) unstable at the usual Courant numbers.
+    absorbing_velocity.resize(absorbing_nodes.size());
+    for (unsigned int a = 0; a < absorbing_nodes.size(); ++a)
+      {
+        const auto &dofs = node_dofs[absorbing_nodes[a]];
+        const Tensor<2, dim> &damping = absorbing_damping[a];
+        Tensor<1, dim> old_velocity, right_hand_side;
+        Tensor<2, dim> matrix;
+        for (unsigned int i = 0; i < dim; ++i)
+          old_velocity[i] = velocity.local_element(dofs[i]);
+        for (unsigned int i = 0; i < dim; ++i)
+          {
+            const double m = mass[dofs[i]];
+            right_hand_side[i] = m * old_velocity[i] + velocity_step * m * acceleration[dofs[i]];
+            matrix[i][i] = m;
+            for (unsigned int j = 0; j < dim; ++j)
+              {
+                right_hand_side[i] -= 0.5 * velocity_step * damping[i][j] * old_velocity[j];
+                matrix[i][j] += 0.5 * velocity_step * damping[i][j];
+              }
+          }
+        for (unsigned int i = 0; i < dim; ++i)
+          if (constrained[dofs[i]])
+            {
+              for (unsigned int j = 0; j < dim; ++j)
+                matrix[i][j] = matrix[j][i] = 0.0;
+              matrix[i][i] = 1.0;
+              right_hand_side[i] = 0.0;
+            }
+        absorbing_velocity[a] = invert(matrix) * right_hand_side;
+        const Tensor<1, dim> mean_velocity = 0.5 * (old_velocity + absorbing_velocity[a]);
+        pending_absorbed_energy += velocity_step * mean_velocity * (damping * mean_velocity);
+      }
   }
 
   template <int dim>
@@ -752,6 +810,36 @@ namespace penetrator::solver
   }
 
   template <int dim>
+  void ExplicitDynamics<dim>::prescribe_velocity(const std::function<bool(const Point<dim> &)> &select,
+                                                 const unsigned int component,
+                                                 const std::function<double(double)> &velocity)
+  {
+    Implementation &m = *impl;
+    AssertThrow(component < dim, ExcIndexRange(component, 0, dim));
+    for (const unsigned int i : m.driven_dofs)
+      m.constrained[i] = 0;
+    m.driven_dofs.clear();
+    m.drive_velocity = velocity;
+    for (const auto &dofs : m.node_dofs)
+      {
+        Point<dim> p;
+        for (unsigned int d = 0; d < dim; ++d)
+          p[d] = m.reference_position.local_element(dofs[d]);
+        if (select(p) && !m.constrained[dofs[component]])
+          m.driven_dofs.push_back(dofs[component]);
+      }
+    // Driven dofs take no acceleration from the forces; advance() sets their velocity.
+    for (const unsigned int i : m.driven_dofs)
+      m.constrained[i] = 1;
+  }
+
+  template <int dim>
+  double ExplicitDynamics<dim>::drive_reaction() const
+  {
+    return impl->drive_reaction;
+  }
+
+  template <int dim>
   double ExplicitDynamics<dim>::stable_time_step() const
   {
     return impl->stable_step;
@@ -775,12 +863,19 @@ namespace penetrator::solver
         throw std::invalid_argument(message.str());
       }
     const double velocity_step = 0.5 * (m.previous_time_step + time_step);
+    m.update_absorbing_velocities(velocity_step);
     for (unsigned int i = 0; i < m.n_owned_dofs; ++i)
       {
         double &v = m.velocity.local_element(i);
         v = m.constrained[i] ? 0.0 : v + velocity_step * m.acceleration[i];
-        m.displacement.local_element(i) += time_step * v;
       }
+    for (unsigned int a = 0; a < m.absorbing_nodes.size(); ++a)
+      for (unsigned int d = 0; d < dim; ++d)
+        m.velocity.local_element(m.node_dofs[m.absorbing_nodes[a]][d]) = m.absorbing_velocity[a][d];
+    for (const unsigned int i : m.driven_dofs)
+      m.velocity.local_element(i) = m.drive_velocity(m.current_time + 0.5 * time_step);
+    for (unsigned int i = 0; i < m.n_owned_dofs; ++i)
+      m.displacement.local_element(i) += time_step * m.velocity.local_element(i);
     m.velocity.update_ghost_values();
     m.displacement.update_ghost_values();
     m.current_time += time_step;

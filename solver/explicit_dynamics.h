@@ -76,6 +76,15 @@ namespace penetrator::solver
     void set_velocity(const VectorFunction &velocity);
     void add_boundary_traction(dealii::types::boundary_id boundary_id, const TractionFunction &traction);
     void set_nodal_force_callback(const NodalForceCallback &callback);
+    /**
+     * Drives component `component` of the nodes whose reference position
+     * satisfies `select` with the velocity `velocity(t)` (m/s), e.g. a rigid
+     * punch. Replaces an earlier drive. The drive's work enters external_work.
+     */
+    void prescribe_velocity(const std::function<bool(const dealii::Point<dim> &)> &select, unsigned int component,
+                            const std::function<double(double time)> &velocity);
+    /// Total force (N) the drive exerts on the soil in its component, inertia of the driven nodes included.
+    double drive_reaction() const;
 
     /// Stable time step of the current configuration (s), safety factor included.
     double stable_time_step() const;

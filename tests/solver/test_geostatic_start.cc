@@ -1,0 +1,87 @@
+// Geostatic start with gravity. Oracle: static equilibrium of the K0 state
+// sigma_zz = -rho g (H - z), sigma_rr = sigma_thetatheta = K0 sigma_zz. The
+// engine starts from it with dashpot boundaries carrying the matching support
+// tractions, so nothing may move: the stresses must stay at the geostatic
+// values to round-off over many steps.
+
+#include <deal.II/base/symmetric_tensor.h>
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/tria.h>
+
+#include "solver/explicit_dynamics.h"
+#include "tests/solver/solver_test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace
+{
+  using namespace dealii;
+  using namespace penetrator::solver;
+  namespace support = penetrator::solver::testing;
+
+  constexpr double width = 2.0, height = 4.0, gravity = 9.81;
+
+  /// The reference regolith (DESIGN.md): it yields for real, so the start must not disturb it.
+  penetrator::materials::MohrCoulombParameters reference_soil()
+  {
+    penetrator::materials::MohrCoulombParameters soil;
+    soil.youngs_modulus = 20e6;
+    soil.poissons_ratio = 0.3;
+    soil.cohesion = 8e3;
+    soil.friction_angle = 45.0 * M_PI / 180.0;
+    soil.dilatancy_angle = 15.0 * M_PI / 180.0;
+    return soil;
+  }
+
+  /// Largest |sigma - sigma_geostatic| over all quadrature points after `steps` steps, over rho g H.
+  double stress_drift(const bool geostatic_start, const unsigned int steps)
+  {
+    Triangulation<2> mesh;
+    GridGenerator::subdivided_hyper_rectangle(mesh, {8U, 16U}, Point<2>(0.0, 0.0), Point<2>(width, height), true);
+    ExplicitDynamicsParameters parameters;
+    parameters.density = support::density;
+    parameters.gravity = gravity;
+    parameters.absorbing_boundary_ids = {support::boundary::outer, support::boundary::bottom};
+    const auto soil = reference_soil();
+    ExplicitDynamics<2> engine(mesh, parameters, soil);
+    const double k0 = 1.0 - std::sin(soil.friction_angle);
+    if (geostatic_start)
+      engine.set_geostatic_stress(k0);
+    for (unsigned int n = 0; n < steps; ++n)
+      engine.advance();
+
+    const double overburden = support::density * gravity * height;
+    double drift = 0.0;
+    engine.for_each_quadrature_point([&](const Point<2> &x, const penetrator::materials::MaterialPointState &state) {
+      SymmetricTensor<2, 3> expected;
+      expected[1][1] = -support::density * gravity * (height - x[1]);
+      expected[0][0] = expected[2][2] = k0 * expected[1][1];
+      drift = std::max(drift, (state.stress - expected).norm() / overburden);
+    });
+    return drift;
+  }
+} // namespace
+
+TEST(GeostaticStart, StressesStayAtTheGeostaticState)
+{
+  // 2000 steps are ~ 30 P-wave transits of the domain: any imbalance would
+  // have produced waves of the size of the overburden by then.
+  const double drift = stress_drift(true, 2000);
+  std::printf("geostatic start: drift %.3e of the overburden\n", drift);
+  // Issue bound 1e-6; the discrete equilibrium is exact (Gauss rule exact for
+  // the linear stress field, gravity on the row-sum lumped mass), so only
+  // round-off remains.
+  EXPECT_LT(drift, 1e-6);
+}
+
+TEST(GeostaticStart, SwitchingGravityOnWithoutItIsDetected)
+{
+  // The discriminating power of the test above: starting stress-free, the same
+  // run moves far from the geostatic state.
+  const double drift = stress_drift(false, 200);
+  std::printf("stress-free start: drift %.3e of the overburden\n", drift);
+  EXPECT_GT(drift, 1e-2);
+}
