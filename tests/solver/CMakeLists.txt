@@ -6,3 +6,5 @@ add_gtest(test_p_wave_column SOURCES test_p_wave_column.cc DEPENDS solver solver
 add_gtest(test_energy_conservation SOURCES test_energy_conservation.cc DEPENDS solver solver_test_main LABELS unit)
 add_gtest(test_geostatic_start SOURCES test_geostatic_start.cc DEPENDS solver solver_test_main LABELS unit)
 add_gtest(test_absorbing_boundary SOURCES test_absorbing_boundary.cc DEPENDS solver solver_test_main LABELS unit)
+add_gtest(test_mpi_parity SOURCES test_mpi_parity.cc DEPENDS solver solver_test_main LABELS unit MPI_RANKS 2)
+add_gtest(test_axisymmetric_vs_3d SOURCES test_axisymmetric_vs_3d.cc DEPENDS solver solver_test_main LABELS unit)
