@@ -6,3 +6,10 @@ add_project_library(solver
   DEPENDS
     geometry
     materials)
+
+add_project_executable(benchmark_explicit_dynamics
+  SOURCES
+    benchmark_explicit_dynamics.cc
+  DEPENDS
+    solver)
+set_target_properties(benchmark_explicit_dynamics PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

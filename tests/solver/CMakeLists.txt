@@ -8,3 +8,4 @@ add_gtest(test_geostatic_start SOURCES test_geostatic_start.cc DEPENDS solver so
 add_gtest(test_absorbing_boundary SOURCES test_absorbing_boundary.cc DEPENDS solver solver_test_main LABELS unit)
 add_gtest(test_mpi_parity SOURCES test_mpi_parity.cc DEPENDS solver solver_test_main LABELS unit MPI_RANKS 2)
 add_gtest(test_axisymmetric_vs_3d SOURCES test_axisymmetric_vs_3d.cc DEPENDS solver solver_test_main LABELS unit)
+add_gtest(test_rigid_punch SOURCES test_rigid_punch.cc DEPENDS solver solver_test_main LABELS integration)

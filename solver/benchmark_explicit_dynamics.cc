@@ -1,0 +1,83 @@
+// Throughput of the explicit engine, axisymmetric: quadrature-point updates
+// per second (force assembly + Mohr-Coulomb update + time step), on one rank
+// and on all ranks of the run, and the parallel speed-up.
+//
+//   mpirun -np 2 ./benchmark_explicit_dynamics [cells per direction] [steps]
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/tensor.h>
+#include <deal.II/distributed/tria.h>
+#include <deal.II/grid/grid_generator.h>
+
+#include "solver/explicit_dynamics.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+namespace
+{
+  using namespace dealii;
+  using namespace penetrator::solver;
+
+  /// Seconds for `steps` steps of a geostatic block under a yielding surface load.
+  double time_steps(const MPI_Comm communicator, const unsigned int cells, const unsigned int steps,
+                    dealii::types::global_dof_index &n_points)
+  {
+    parallel::distributed::Triangulation<2> mesh(communicator);
+    GridGenerator::subdivided_hyper_rectangle(mesh, {cells, cells}, Point<2>(0.0, 0.0), Point<2>(2.0, 2.0), true);
+    ExplicitDynamicsParameters parameters;
+    parameters.density = 1800.0;
+    parameters.gravity = 9.81;
+    parameters.absorbing_boundary_ids = {1, 2};
+    const penetrator::materials::MohrCoulombParameters soil;
+    ExplicitDynamics<2> engine(mesh, parameters, soil);
+    engine.set_geostatic_stress(1.0 - std::sin(soil.friction_angle));
+    engine.add_boundary_traction(3, [](const double, const Point<2> &x) {
+      return Tensor<1, 2>({0.0, x[0] < 0.3 ? -2e5 : 0.0});
+    });
+    n_points = engine.n_quadrature_points();
+    MPI_Barrier(communicator);
+    const auto start = std::chrono::steady_clock::now();
+    for (unsigned int n = 0; n < steps; ++n)
+      engine.advance();
+    MPI_Barrier(communicator);
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+} // namespace
+
+int main(int argc, char **argv)
+{
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  const unsigned int cells = argc > 1 ? std::stoul(argv[1]) : 256;
+  const unsigned int steps = argc > 2 ? std::stoul(argv[2]) : 100;
+  const unsigned int rank = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD);
+  const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
+
+  MPI_Comm first_rank_only;
+  MPI_Comm_split(MPI_COMM_WORLD, rank == 0 ? 0 : MPI_UNDEFINED, 0, &first_rank_only);
+  dealii::types::global_dof_index n_points = 0;
+  double serial_seconds = 0.0;
+  if (rank == 0)
+    {
+      serial_seconds = time_steps(first_rank_only, cells, steps, n_points);
+      MPI_Comm_free(&first_rank_only);
+    }
+  MPI_Barrier(MPI_COMM_WORLD);
+  const double parallel_seconds = time_steps(MPI_COMM_WORLD, cells, steps, n_points);
+
+  if (rank == 0)
+    {
+      const double updates = static_cast<double>(n_points) * steps;
+      std::printf("axisymmetric Q1, %u x %u cells, %llu quadrature points, %u steps\n", cells, cells,
+                  static_cast<unsigned long long>(n_points), steps);
+      std::printf("1 rank : %.3f s, %.2f million quadrature-point updates/s\n", serial_seconds,
+                  updates / serial_seconds * 1e-6);
+      std::printf("%u ranks: %.3f s, %.2f million quadrature-point updates/s (%.2f million per core)\n", n_ranks,
+                  parallel_seconds, updates / parallel_seconds * 1e-6, updates / parallel_seconds * 1e-6 / n_ranks);
+      std::printf("speed-up on %u ranks: %.2f\n", n_ranks, serial_seconds / parallel_seconds);
+    }
+  return 0;
+}
