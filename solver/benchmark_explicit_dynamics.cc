@@ -4,17 +4,16 @@
 //
 //   mpirun -np 2 ./benchmark_explicit_dynamics [cells per direction] [steps]
 
-#include <deal.II/base/mpi.h>
-#include <deal.II/base/tensor.h>
-#include <deal.II/distributed/tria.h>
-#include <deal.II/grid/grid_generator.h>
-
 #include "solver/explicit_dynamics.h"
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/tensor.h>
+#include <deal.II/distributed/tria.h>
+#include <deal.II/grid/grid_generator.h>
 #include <string>
 
 namespace
@@ -27,7 +26,8 @@ namespace
                     dealii::types::global_dof_index &n_points)
   {
     parallel::distributed::Triangulation<2> mesh(communicator);
-    GridGenerator::subdivided_hyper_rectangle(mesh, {cells, cells}, Point<2>(0.0, 0.0), Point<2>(2.0, 2.0), true);
+    GridGenerator::subdivided_hyper_rectangle(mesh, {cells, cells}, Point<2>(0.0, 0.0), Point<2>(2.0, 2.0),
+                                              true);
     ExplicitDynamicsParameters parameters;
     parameters.density = 1800.0;
     parameters.gravity = 9.81;
@@ -75,8 +75,9 @@ int main(int argc, char **argv)
                   static_cast<unsigned long long>(n_points), steps);
       std::printf("1 rank : %.3f s, %.2f million quadrature-point updates/s\n", serial_seconds,
                   updates / serial_seconds * 1e-6);
-      std::printf("%u ranks: %.3f s, %.2f million quadrature-point updates/s (%.2f million per core)\n", n_ranks,
-                  parallel_seconds, updates / parallel_seconds * 1e-6, updates / parallel_seconds * 1e-6 / n_ranks);
+      std::printf("%u ranks: %.3f s, %.2f million quadrature-point updates/s (%.2f million per core)\n",
+                  n_ranks, parallel_seconds, updates / parallel_seconds * 1e-6,
+                  updates / parallel_seconds * 1e-6 / n_ranks);
       std::printf("speed-up on %u ranks: %.2f\n", n_ranks, serial_seconds / parallel_seconds);
     }
   return 0;

@@ -1,5 +1,10 @@
 #include "solver/explicit_dynamics.h"
 
+#include "solver/atomic_file.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/numbers.h>
 #include <deal.II/base/partitioner.h>
@@ -14,12 +19,6 @@
 #include <deal.II/lac/la_parallel_vector.h>
 #include <deal.II/lac/vector.h>
 #include <deal.II/numerics/data_out.h>
-
-#include "solver/atomic_file.h"
-
-#include <algorithm>
-#include <array>
-#include <cmath>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -119,7 +118,8 @@ namespace penetrator::solver
       for (unsigned int d = 0; d < dim; ++d)
         if (std::abs(std::abs(normal[d]) - 1.0) < 1e-8)
           return d;
-      throw std::invalid_argument("Boundary conditions/Roller boundary ids: boundary id " + std::to_string(id) +
+      throw std::invalid_argument("Boundary conditions/Roller boundary ids: boundary id " +
+                                  std::to_string(id) +
                                   " has a face that is not normal to a coordinate axis; rollers need "
                                   "axis-aligned faces");
     }
@@ -139,13 +139,12 @@ namespace penetrator::solver
     {
       Point<dim> position;
       Tensor<1, dim> normal;
-      double area; ///< JxW, times 2 pi r in the axisymmetric case
+      double area;                                  ///< JxW, times 2 pi r in the axisymmetric case
       std::array<unsigned int, dofs_per_cell> dofs; ///< local indices, [vertex][component]
       std::array<double, n_vertices> shape_value;
     };
 
-    Implementation(const Triangulation<dim, dim> &triangulation,
-                   const ExplicitDynamicsParameters &parameters,
+    Implementation(const Triangulation<dim, dim> &triangulation, const ExplicitDynamicsParameters &parameters,
                    const materials::MohrCoulombParameters &soil);
 
     void setup_cells();
@@ -189,7 +188,7 @@ namespace penetrator::solver
 
     /// Per owned dof.
     std::vector<double> mass, acceleration, gravity_force, support_force, previous_internal_force,
-      previous_external_force;
+        previous_external_force;
     std::vector<char> constrained;
 
     std::vector<FacePoint> absorbing_face_points;
@@ -222,6 +221,7 @@ namespace penetrator::solver
     EnergyBalance energy;
 
     std::vector<std::pair<double, std::string>> pvd_records;
+    std::ostringstream energy_table;
     std::vector<XDMFEntry> xdmf_entries;
   };
 
@@ -229,15 +229,15 @@ namespace penetrator::solver
   ExplicitDynamics<dim>::Implementation::Implementation(const Triangulation<dim, dim> &triangulation,
                                                         const ExplicitDynamicsParameters &parameters,
                                                         const materials::MohrCoulombParameters &soil)
-    : triangulation(triangulation)
-    , communicator(triangulation.get_communicator())
-    , parameters(parameters)
-    , material(soil)
-    , p_wave_modulus(material.p_wave_modulus())
-    , bulk_modulus(material.bulk_modulus())
-    , shear_modulus(material.shear_modulus())
-    , fe(FE_Q<dim>(1), dim)
-    , dof_handler(triangulation)
+      : triangulation(triangulation)
+      , communicator(triangulation.get_communicator())
+      , parameters(parameters)
+      , material(soil)
+      , p_wave_modulus(material.p_wave_modulus())
+      , bulk_modulus(material.bulk_modulus())
+      , shear_modulus(material.shear_modulus())
+      , fe(FE_Q<dim>(1), dim)
+      , dof_handler(triangulation)
   {
     parameters.validate();
     dof_handler.distribute_dofs(fe);
@@ -249,8 +249,8 @@ namespace penetrator::solver
     for (DistributedVector *vector :
          {&reference_position, &displacement, &velocity, &internal_force, &external_force})
       vector->reinit(partitioner);
-    for (std::vector<double> *vector :
-         {&mass, &acceleration, &gravity_force, &support_force, &previous_internal_force, &previous_external_force})
+    for (std::vector<double> *vector : {&mass, &acceleration, &gravity_force, &support_force,
+                                        &previous_internal_force, &previous_external_force})
       vector->assign(n_owned_dofs, 0.0);
     constrained.assign(n_owned_dofs, 0);
 
@@ -277,7 +277,8 @@ namespace penetrator::solver
           for (unsigned int v = 0; v < n_vertices; ++v)
             for (unsigned int d = 0; d < dim; ++d)
               {
-                const unsigned int local = partitioner->global_to_local(dofs[fe.component_to_system_index(d, v)]);
+                const unsigned int local =
+                    partitioner->global_to_local(dofs[fe.component_to_system_index(d, v)]);
                 cell_dofs.push_back(local);
                 x[v][d] = cell->vertex(v)[d];
                 reference_position.local_element(local) = x[v][d];
@@ -294,8 +295,10 @@ namespace penetrator::solver
                       jacobian[i][j] += x[v][i] * tables.gradient[q][v][j];
                   }
               const double det = invert<dim>(jacobian, inverse);
-              AssertThrow(det > 0.0, ExcMessage("The mesh has a cell with non-positive Jacobian determinant"));
-              const double volume = det * tables.weight * (axisymmetric ? 2.0 * numbers::PI * position[0] : 1.0);
+              AssertThrow(det > 0.0,
+                          ExcMessage("The mesh has a cell with non-positive Jacobian determinant"));
+              const double volume =
+                  det * tables.weight * (axisymmetric ? 2.0 * numbers::PI * position[0] : 1.0);
               reference_volume.push_back(volume);
               point_position.push_back(position);
               // Row-sum lumping of the consistent mass: positive on the axis too,
@@ -304,7 +307,7 @@ namespace penetrator::solver
               for (unsigned int v = 0; v < n_vertices; ++v)
                 for (unsigned int d = 0; d < dim; ++d)
                   lumped_mass.local_element(cell_dofs[first + v * dim + d]) +=
-                    parameters.density * tables.value[q][v] * volume;
+                      parameters.density * tables.value[q][v] * volume;
             }
         }
     states.resize(reference_volume.size());
@@ -343,7 +346,7 @@ namespace penetrator::solver
     const QGauss<dim - 1> face_quadrature(2);
     FEFaceValues<dim> face_values(mapping, fe, face_quadrature,
                                   update_values | update_JxW_values | update_normal_vectors |
-                                    update_quadrature_points);
+                                      update_quadrature_points);
     std::vector<types::global_dof_index> dofs(dofs_per_cell);
     DistributedVector constraint_count(partitioner);
     std::array<DistributedVector, dim> damping;
@@ -367,7 +370,8 @@ namespace penetrator::solver
                 continue;
               face_values.reinit(cell, f);
               cell->get_dof_indices(dofs);
-              const unsigned int roller_axis = roller ? normal_axis<dim>(face_values.normal_vector(0), id) : dim;
+              const unsigned int roller_axis =
+                  roller ? normal_axis<dim>(face_values.normal_vector(0), id) : dim;
               for (unsigned int i = 0; i < dofs_per_cell; ++i)
                 {
                   const unsigned int component = fe.system_to_component_index(i).first;
@@ -380,13 +384,14 @@ namespace penetrator::solver
                     for (unsigned int q = 0; q < face_quadrature.size(); ++q)
                       {
                         const Tensor<1, dim> n = face_values.normal_vector(q);
-                        const double area = face_values.JxW(q) * face_values.shape_value(i, q) *
-                                            (axisymmetric ? 2.0 * numbers::PI * face_values.quadrature_point(q)[0]
-                                                          : 1.0);
+                        const double area =
+                            face_values.JxW(q) * face_values.shape_value(i, q) *
+                            (axisymmetric ? 2.0 * numbers::PI * face_values.quadrature_point(q)[0] : 1.0);
                         for (unsigned int j = 0; j < dim; ++j)
                           damping[j].local_element(local) +=
-                            area * (normal_impedance * n[component] * n[j] +
-                                    tangential_impedance * ((component == j ? 1.0 : 0.0) - n[component] * n[j]));
+                              area *
+                              (normal_impedance * n[component] * n[j] +
+                               tangential_impedance * ((component == j ? 1.0 : 0.0) - n[component] * n[j]));
                       }
                 }
             }
@@ -419,13 +424,13 @@ namespace penetrator::solver
   template <int dim>
   std::vector<typename ExplicitDynamics<dim>::Implementation::FacePoint>
   ExplicitDynamics<dim>::Implementation::collect_face_points(
-    const std::vector<types::boundary_id> &boundary_ids) const
+      const std::vector<types::boundary_id> &boundary_ids) const
   {
     const MappingQ<dim> mapping(1);
     const QGauss<dim - 1> face_quadrature(2);
     FEFaceValues<dim> face_values(mapping, fe, face_quadrature,
                                   update_values | update_JxW_values | update_normal_vectors |
-                                    update_quadrature_points);
+                                      update_quadrature_points);
     std::vector<FacePoint> points;
     unsigned int c = 0;
     for (const auto &cell : dof_handler.active_cell_iterators())
@@ -441,9 +446,9 @@ namespace penetrator::solver
                     point.position = face_values.quadrature_point(q);
                     point.normal = face_values.normal_vector(q);
                     point.area =
-                      face_values.JxW(q) * (axisymmetric ? 2.0 * numbers::PI * point.position[0] : 1.0);
-                    std::copy(cell_dofs.begin() + c * dofs_per_cell, cell_dofs.begin() + (c + 1) * dofs_per_cell,
-                              point.dofs.begin());
+                        face_values.JxW(q) * (axisymmetric ? 2.0 * numbers::PI * point.position[0] : 1.0);
+                    std::copy(cell_dofs.begin() + c * dofs_per_cell,
+                              cell_dofs.begin() + (c + 1) * dofs_per_cell, point.dofs.begin());
                     for (unsigned int v = 0; v < n_vertices; ++v)
                       point.shape_value[v] = face_values.shape_value(fe.component_to_system_index(0, v), q);
                     points.push_back(point);
@@ -548,17 +553,20 @@ namespace penetrator::solver
 
             const double density = rho0 * reference_volume[point] / volume;
             const double wave_speed = std::sqrt(p_wave_modulus / density);
-            // Q1 with lumped mass is stable up to dt = 1 / (c |J^{-1}|_F): h / c in 1D, h / (c sqrt(dim)) on squares.
+            // Q1 with lumped mass is stable up to dt = 1 / (c |J^{-1}|_F): h / c in 1D, h / (c sqrt(dim)) on
+            // squares.
             const double length = 1.0 / std::sqrt(inverse_norm_squared);
             double viscous_pressure = 0.0, viscous_speed = 0.0;
             if (time_step > 0.0 && volumetric_increment < 0.0)
               {
                 const double rate = volumetric_increment / time_step;
-                viscous_pressure = density * length * (c_quadratic * length * rate * rate - c_linear * wave_speed * rate);
+                viscous_pressure =
+                    density * length * (c_quadratic * length * rate * rate - c_linear * wave_speed * rate);
                 viscous_speed = c_linear * wave_speed - c_quadratic * length * rate;
               }
-            smallest_step = std::min(smallest_step, length / (viscous_speed + std::sqrt(viscous_speed * viscous_speed +
-                                                                                        wave_speed * wave_speed)));
+            smallest_step =
+                std::min(smallest_step, length / (viscous_speed + std::sqrt(viscous_speed * viscous_speed +
+                                                                            wave_speed * wave_speed)));
 
             for (unsigned int v = 0; v < n_vertices; ++v)
               for (unsigned int i = 0; i < dim; ++i)
@@ -574,7 +582,8 @@ namespace penetrator::solver
 
             const double mean = trace(stress) / 3.0;
             const SymmetricTensor<2, 3> shear_part = deviator(stress);
-            elastic += 0.5 * (mean * mean / bulk_modulus + shear_part * shear_part / (2.0 * shear_modulus)) * volume;
+            elastic +=
+                0.5 * (mean * mean / bulk_modulus + shear_part * shear_part / (2.0 * shear_modulus)) * volume;
           }
 
         for (unsigned int v = 0; v < n_vertices; ++v)
@@ -597,7 +606,8 @@ namespace penetrator::solver
           const Tensor<1, dim> t = traction(current_time, point.position);
           for (unsigned int v = 0; v < n_vertices; ++v)
             for (unsigned int d = 0; d < dim; ++d)
-              external_force.local_element(point.dofs[v * dim + d]) += point.shape_value[v] * t[d] * point.area;
+              external_force.local_element(point.dofs[v * dim + d]) +=
+                  point.shape_value[v] * t[d] * point.area;
         }
     external_force.compress(VectorOperation::add);
 
@@ -630,7 +640,8 @@ namespace penetrator::solver
     double reaction = 0.0;
     for (const unsigned int i : driven_dofs)
       {
-        const double dv = drive_velocity(current_time + 0.5 * time_step) - drive_velocity(current_time - 0.5 * time_step);
+        const double dv =
+            drive_velocity(current_time + 0.5 * time_step) - drive_velocity(current_time - 0.5 * time_step);
         const double driven_acceleration = time_step > 0.0 ? dv / time_step : 0.0;
         const double force = mass[i] * driven_acceleration + internal_force.local_element(i) -
                              external_force.local_element(i) - support_force[i] - gravity_force[i];
@@ -723,8 +734,9 @@ namespace penetrator::solver
   ExplicitDynamics<dim>::ExplicitDynamics(const Triangulation<dim, dim> &triangulation,
                                           const ExplicitDynamicsParameters &parameters,
                                           const materials::MohrCoulombParameters &soil)
-    : impl(std::make_unique<Implementation>(triangulation, parameters, soil))
-  {}
+      : impl(std::make_unique<Implementation>(triangulation, parameters, soil))
+  {
+  }
 
   template <int dim>
   ExplicitDynamics<dim>::~ExplicitDynamics() = default;
@@ -762,7 +774,7 @@ namespace penetrator::solver
         for (unsigned int v = 0; v < Implementation::n_vertices; ++v)
           for (unsigned int d = 0; d < dim; ++d)
             support.local_element(point.dofs[v * dim + d]) +=
-              point.shape_value[v] * stress[d][d] * point.normal[d] * point.area;
+                point.shape_value[v] * stress[d][d] * point.normal[d] * point.area;
       }
     support.compress(VectorOperation::add);
     for (unsigned int i = 0; i < m.n_owned_dofs; ++i)
@@ -951,13 +963,13 @@ namespace penetrator::solver
   template <int dim>
   Tensor<1, dim> ExplicitDynamics<dim>::velocity_at(const Point<dim> &reference_point) const
   {
-    return value_at_nearest_node<dim>(impl->node_dofs, impl->reference_position, impl->velocity, reference_point,
-                                      impl->communicator);
+    return value_at_nearest_node<dim>(impl->node_dofs, impl->reference_position, impl->velocity,
+                                      reference_point, impl->communicator);
   }
 
   template <int dim>
   void ExplicitDynamics<dim>::for_each_quadrature_point(
-    const std::function<void(const Point<dim> &, const materials::MaterialPointState &)> &visit) const
+      const std::function<void(const Point<dim> &, const materials::MaterialPointState &)> &visit) const
   {
     for (unsigned int p = 0; p < impl->states.size(); ++p)
       visit(impl->point_position[p], impl->states[p]);
@@ -977,14 +989,14 @@ namespace penetrator::solver
     DataOut<dim> data_out;
     data_out.attach_dof_handler(m.dof_handler);
     const std::vector<DataComponentInterpretation::DataComponentInterpretation> vector_field(
-      dim, DataComponentInterpretation::component_is_part_of_vector);
+        dim, DataComponentInterpretation::component_is_part_of_vector);
     data_out.add_data_vector(m.displacement, std::vector<std::string>(dim, "displacement"),
                              DataOut<dim>::type_dof_data, vector_field);
-    data_out.add_data_vector(m.velocity, std::vector<std::string>(dim, "velocity"), DataOut<dim>::type_dof_data,
-                             vector_field);
+    data_out.add_data_vector(m.velocity, std::vector<std::string>(dim, "velocity"),
+                             DataOut<dim>::type_dof_data, vector_field);
 
-    const std::vector<std::string> axis_names = dim == 2 ? std::vector<std::string>{"r", "z", "theta"}
-                                                         : std::vector<std::string>{"x", "y", "z"};
+    const std::vector<std::string> axis_names =
+        dim == 2 ? std::vector<std::string>{"r", "z", "theta"} : std::vector<std::string>{"x", "y", "z"};
     std::vector<std::pair<unsigned int, unsigned int>> stress_components = {{0, 0}, {1, 1}, {2, 2}, {0, 1}};
     if (dim == 3)
       stress_components.insert(stress_components.end(), {{0, 2}, {1, 2}});
@@ -1006,7 +1018,8 @@ namespace penetrator::solver
             const unsigned int p = c * n_points + q;
             const auto &state = m.states[p];
             for (unsigned int k = 0; k < n_stress; ++k)
-              cell_fields[k][index] += state.stress[stress_components[k].first][stress_components[k].second] / n_points;
+              cell_fields[k][index] +=
+                  state.stress[stress_components[k].first][stress_components[k].second] / n_points;
             const SymmetricTensor<2, 3> s = deviator(state.stress);
             cell_fields[n_stress][index] += trace(state.stress) / 3.0 / n_points;
             cell_fields[n_stress + 1][index] += std::sqrt(1.5 * (s * s)) / n_points;
@@ -1029,11 +1042,25 @@ namespace penetrator::solver
       data_out.add_data_vector(cell_fields[k], names[k], DataOut<dim>::type_cell_data);
     data_out.build_patches();
 
-    const std::string pvtu = data_out.write_vtu_with_pvtu_record(directory + "/", basename, frame, m.communicator, 4);
+    const std::string pvtu =
+        data_out.write_vtu_with_pvtu_record(directory + "/", basename, frame, m.communicator, 4);
     m.pvd_records.emplace_back(m.current_time, pvtu);
+    const EnergyBalance &e = m.energy;
+    if (m.pvd_records.size() == 1)
+      m.energy_table
+          << "frame,time_s,kinetic_J,internal_work_J,elastic_energy_change_J,plastic_dissipation_J,"
+             "viscous_dissipation_J,absorbed_J,gravity_work_J,external_work_J,residual_J\n";
+    m.energy_table << frame << ',' << m.current_time << ',' << e.kinetic << ',' << e.internal_work << ','
+                   << e.elastic_energy_change << ',' << e.plastic_dissipation << ','
+                   << e.viscous_dissipation() << ',' << e.absorbed << ',' << e.gravity_work << ','
+                   << e.external_work << ',' << e.residual() << '\n';
     if (Utilities::MPI::this_mpi_process(m.communicator) == 0)
-      write_file_atomically(directory + "/" + basename + ".pvd",
-                            [&](std::ostream &out) { DataOutBase::write_pvd_record(out, m.pvd_records); });
+      {
+        write_file_atomically(directory + "/" + basename + ".pvd",
+                              [&](std::ostream &out) { DataOutBase::write_pvd_record(out, m.pvd_records); });
+        write_file_atomically(directory + "/" + basename + "_energy.csv",
+                              [&](std::ostream &out) { out << m.energy_table.str(); });
+      }
 
     DataOutBase::DataOutFilter filter(DataOutBase::DataOutFilterFlags(true, true));
     data_out.write_filtered_data(filter);

@@ -1,13 +1,12 @@
 #pragma once
 
-#include <deal.II/base/point.h>
-#include <deal.II/base/tensor.h>
-#include <deal.II/base/types.h>
-
 #include "materials/mohr_coulomb.h"
 #include "solver/energy_balance.h"
 #include "solver/explicit_dynamics_parameters.h"
 
+#include <deal.II/base/point.h>
+#include <deal.II/base/tensor.h>
+#include <deal.II/base/types.h>
 #include <functional>
 #include <memory>
 #include <string>
@@ -39,8 +38,10 @@ namespace penetrator::solver
    * midpoint rule.
    *
    * The mesh comes from outside (serial or parallel::distributed
-   * triangulation); it must stay alive as long as this object. Every public
-   * member function is collective over the triangulation's communicator.
+   * triangulation); it must stay alive as long as this object. Member
+   * functions that change the state, write output or return global values
+   * (energies, values at a point) are collective over the triangulation's
+   * communicator.
    */
   template <int dim>
   class ExplicitDynamics
@@ -54,10 +55,9 @@ namespace penetrator::solver
      * and half-step velocities v^{n+1/2}; fills `forces` (N, zero on entry)
      * with external nodal forces. Their work enters the energy balance.
      */
-    using NodalForceCallback = std::function<void(double time,
-                                                  const std::vector<dealii::Point<dim>> &positions,
-                                                  const std::vector<dealii::Tensor<1, dim>> &velocities,
-                                                  std::vector<dealii::Tensor<1, dim>> &forces)>;
+    using NodalForceCallback = std::function<void(
+        double time, const std::vector<dealii::Point<dim>> &positions,
+        const std::vector<dealii::Tensor<1, dim>> &velocities, std::vector<dealii::Tensor<1, dim>> &forces)>;
 
     ExplicitDynamics(const dealii::Triangulation<dim, dim> &triangulation,
                      const ExplicitDynamicsParameters &parameters,
@@ -81,8 +81,8 @@ namespace penetrator::solver
      * satisfies `select` with the velocity `velocity(t)` (m/s), e.g. a rigid
      * punch. Replaces an earlier drive. The drive's work enters external_work.
      */
-    void prescribe_velocity(const std::function<bool(const dealii::Point<dim> &)> &select, unsigned int component,
-                            const std::function<double(double time)> &velocity);
+    void prescribe_velocity(const std::function<bool(const dealii::Point<dim> &)> &select,
+                            unsigned int component, const std::function<double(double time)> &velocity);
     /// Total force (N) the drive exerts on the soil in its component, inertia of the driven nodes included.
     double drive_reaction() const;
 
@@ -103,14 +103,19 @@ namespace penetrator::solver
 
     /// Visits the locally owned quadrature points: current position and material state.
     void for_each_quadrature_point(
-      const std::function<void(const dealii::Point<dim> &position, const materials::MaterialPointState &state)>
-        &visit) const;
+        const std::function<void(const dealii::Point<dim> &position,
+                                 const materials::MaterialPointState &state)> &visit) const;
     dealii::types::global_dof_index n_quadrature_points() const;
 
     /**
-     * Writes frame `frame` of the series `basename` into `directory`:
-     * basename_NNNN.pvtu with its .vtu pieces, the updated basename.pvd, and
-     * the same fields as basename_NNNN.h5 with the series basename.xdmf.
+     * Writes frame `frame` of the series `basename` into the existing
+     * `directory`: basename_NNNN.pvtu with its .vtu pieces, the updated
+     * basename.pvd, the same fields as basename_NNNN.h5 with the series
+     * basename.xdmf, and the energies of every frame so far in
+     * basename_energy.csv. Fields: displacement, velocity (nodal); Cauchy
+     * stress components, mean stress, von Mises stress, equivalent plastic
+     * strain, fraction of points yielding in the last step, density (cell
+     * averages).
      */
     void write_output(const std::string &directory, const std::string &basename, unsigned int frame);
 

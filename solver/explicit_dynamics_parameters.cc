@@ -1,9 +1,8 @@
 #include "solver/explicit_dynamics_parameters.h"
 
+#include <algorithm>
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/utilities.h>
-
-#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -20,15 +19,12 @@ namespace penetrator::solver
       return ids;
     }
 
-    void require_range(const char *entry, const double value, const double low, const double high,
-                       const char *range_text)
+    [[noreturn]] void throw_out_of_range(const char *entry, const double value, const char *unit,
+                                         const char *range)
     {
-      if (!(value > low && value <= high))
-        {
-          std::ostringstream message;
-          message << entry << " = " << value << " is outside the allowed range " << range_text;
-          throw std::invalid_argument(message.str());
-        }
+      std::ostringstream message;
+      message << entry << " = " << value << unit << " is outside the allowed range " << range << unit;
+      throw std::invalid_argument(message.str());
     }
   } // namespace
 
@@ -79,16 +75,16 @@ namespace penetrator::solver
 
   void ExplicitDynamicsParameters::validate() const
   {
-    require_range("Time stepping/CFL safety factor", cfl_safety_factor, 0.0, 1.0, "(0, 1]");
-    if (linear_bulk_viscosity < 0.0)
-      require_range("Time stepping/Linear bulk viscosity", linear_bulk_viscosity, 0.0, 1e300, "[0, inf)");
-    if (quadratic_bulk_viscosity < 0.0)
-      require_range("Time stepping/Quadratic bulk viscosity", quadratic_bulk_viscosity, 0.0, 1e300,
-                    "[0, inf)");
+    if (!(cfl_safety_factor > 0.0 && cfl_safety_factor <= 1.0))
+      throw_out_of_range("Time stepping/CFL safety factor", cfl_safety_factor, "", "(0, 1]");
+    if (!(linear_bulk_viscosity >= 0.0))
+      throw_out_of_range("Time stepping/Linear bulk viscosity", linear_bulk_viscosity, "", "[0, inf)");
+    if (!(quadratic_bulk_viscosity >= 0.0))
+      throw_out_of_range("Time stepping/Quadratic bulk viscosity", quadratic_bulk_viscosity, "", "[0, inf)");
     if (!(density > 0.0))
-      require_range("Soil/Density (kg/m^3)", density, 0.0, 1e300, "(0, inf) kg/m^3");
-    if (gravity < 0.0)
-      require_range("Gravity (m/s^2)", gravity, 0.0, 1e300, "[0, inf) m/s^2");
+      throw_out_of_range("Soil/Density", density, " kg/m^3", "(0, inf)");
+    if (!(gravity >= 0.0))
+      throw_out_of_range("Gravity", gravity, " m/s^2", "[0, inf)");
 
     for (const auto *list : {&fixed_boundary_ids, &roller_boundary_ids})
       for (const auto id : *list)

@@ -1,7 +1,6 @@
 #pragma once
 
 #include <deal.II/base/types.h>
-
 #include <vector>
 
 namespace dealii

@@ -1,5 +1,4 @@
 #include <deal.II/base/mpi.h>
-
 #include <gtest/gtest.h>
 
 // The engine calls MPI collectives even on a serial mesh (MPI_COMM_SELF), so

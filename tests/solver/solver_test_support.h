@@ -28,7 +28,10 @@ namespace penetrator::solver::testing
     return youngs_modulus * (1.0 - poissons_ratio) / ((1.0 + poissons_ratio) * (1.0 - 2.0 * poissons_ratio));
   }
 
-  inline double p_wave_speed() { return std::sqrt(p_wave_modulus() / density); }
+  inline double p_wave_speed()
+  {
+    return std::sqrt(p_wave_modulus() / density);
+  }
 
   /// No gravity, no bulk viscosity: the engine's undamped elastodynamics.
   inline ExplicitDynamicsParameters undamped_parameters()

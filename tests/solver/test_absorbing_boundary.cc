@@ -4,16 +4,14 @@
 // any reflection to come back, the energy still in the domain (kinetic plus
 // stored elastic) must be below 5 % of the work put in (issue bound).
 
-#include <deal.II/base/tensor.h>
-#include <deal.II/grid/grid_generator.h>
-#include <deal.II/grid/tria.h>
-
 #include "solver/explicit_dynamics.h"
 #include "tests/solver/solver_test_support.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <deal.II/base/tensor.h>
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/tria.h>
+#include <gtest/gtest.h>
 
 namespace
 {
@@ -32,8 +30,8 @@ namespace
   }
 
   /// Energy left in the domain over the energy put in, at `end_time`.
-  double energy_left(Triangulation<2> &mesh, ExplicitDynamicsParameters parameters, const double loaded_radius,
-                     const double end_time)
+  double energy_left(Triangulation<2> &mesh, ExplicitDynamicsParameters parameters,
+                     const double loaded_radius, const double end_time)
   {
     ExplicitDynamics<2> engine(mesh, parameters, support::elastic_soil());
     engine.add_boundary_traction(support::boundary::top, [&](const double t, const Point<2> &x) {
@@ -81,8 +79,8 @@ TEST(AbsorbingBoundary, SurfaceLoadWavesLeaveThroughBottomAndSide)
   GridGenerator::subdivided_hyper_rectangle(mesh, {40U, 40U}, Point<2>(0.0, 0.0), Point<2>(size, size), true);
   ExplicitDynamicsParameters parameters = support::undamped_parameters();
   parameters.absorbing_boundary_ids = {support::boundary::outer, support::boundary::bottom};
-  const double shear_speed = std::sqrt(0.5 * support::youngs_modulus / (1.0 + support::poissons_ratio) /
-                                       support::density);
+  const double shear_speed =
+      std::sqrt(0.5 * support::youngs_modulus / (1.0 + support::poissons_ratio) / support::density);
   // The slowest waves (Rayleigh, S) have crossed the block diagonal 1.5 times.
   const double end_time = 1.5 * std::sqrt(2.0) * size / shear_speed;
   const double left = energy_left(mesh, parameters, 0.2, end_time);

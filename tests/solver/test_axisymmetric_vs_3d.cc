@@ -4,18 +4,16 @@
 // fixed at one end takes a pressure pulse on the other; with free sides the
 // wave is dispersive and engages radial motion and the hoop stress.
 
-#include <deal.II/base/tensor.h>
-#include <deal.II/grid/grid_generator.h>
-#include <deal.II/grid/tria.h>
-
 #include "solver/explicit_dynamics.h"
 #include "tests/solver/solver_test_support.h"
-
-#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <deal.II/base/tensor.h>
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/tria.h>
+#include <gtest/gtest.h>
 #include <vector>
 
 namespace
@@ -38,8 +36,8 @@ namespace
 
   struct Histories
   {
-    std::vector<double> kinetic;  // J, sampled every sample_interval
-    double energy_input;          // J, work of the pulse
+    std::vector<double> kinetic; // J, sampled every sample_interval
+    double energy_input;         // J, work of the pulse
   };
 
   template <int dim>
@@ -53,8 +51,8 @@ namespace
         const double value = engine.energy_balance().kinetic;
         for (double t = histories.kinetic.size() * sample_interval; t <= engine.time();
              t = histories.kinetic.size() * sample_interval)
-          histories.kinetic.push_back(previous_value +
-                                      (value - previous_value) * (t - previous_time) / (engine.time() - previous_time));
+          histories.kinetic.push_back(previous_value + (value - previous_value) * (t - previous_time) /
+                                                           (engine.time() - previous_time));
         previous_time = engine.time();
         previous_value = value;
       }
@@ -70,8 +68,9 @@ namespace
     ExplicitDynamicsParameters parameters = support::undamped_parameters();
     parameters.fixed_boundary_ids = {support::boundary::bottom};
     ExplicitDynamics<2> engine(mesh, parameters, support::elastic_soil());
-    engine.add_boundary_traction(support::boundary::top,
-                                 [](const double t, const Point<2> &) { return Tensor<1, 2>({0.0, -pulse(t)}); });
+    engine.add_boundary_traction(support::boundary::top, [](const double t, const Point<2> &) {
+      return Tensor<1, 2>({0.0, -pulse(t)});
+    });
     return record(engine);
   }
 
@@ -85,7 +84,9 @@ namespace
     ExplicitDynamicsParameters parameters = support::undamped_parameters();
     parameters.fixed_boundary_ids = {1};
     ExplicitDynamics<3> engine(mesh, parameters, support::elastic_soil());
-    engine.add_boundary_traction(2, [](const double t, const Point<3> &) { return Tensor<1, 3>({-pulse(t), 0.0, 0.0}); });
+    engine.add_boundary_traction(2, [](const double t, const Point<3> &) {
+      return Tensor<1, 3>({-pulse(t), 0.0, 0.0});
+    });
     return record(engine);
   }
 

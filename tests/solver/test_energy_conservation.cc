@@ -3,17 +3,15 @@
 // bulk viscosity, kinetic plus stored elastic energy must stay at the initial
 // kinetic energy, and the midpoint-rule work audit must close.
 
-#include <deal.II/base/tensor.h>
-#include <deal.II/grid/grid_generator.h>
-#include <deal.II/grid/tria.h>
-
 #include "solver/explicit_dynamics.h"
 #include "tests/solver/solver_test_support.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
+#include <deal.II/base/tensor.h>
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/tria.h>
+#include <gtest/gtest.h>
 
 namespace
 {
@@ -26,7 +24,8 @@ TEST(EnergyConservation, ElasticFreeVibrationKeepsTotalEnergy)
 {
   constexpr double radius = 0.2, height = 1.0, speed = 0.01; // m, m, m/s: strains ~ 1e-4
   Triangulation<2> mesh;
-  GridGenerator::subdivided_hyper_rectangle(mesh, {4U, 20U}, Point<2>(0.0, 0.0), Point<2>(radius, height), true);
+  GridGenerator::subdivided_hyper_rectangle(mesh, {4U, 20U}, Point<2>(0.0, 0.0), Point<2>(radius, height),
+                                            true);
   ExplicitDynamicsParameters parameters = support::undamped_parameters();
   parameters.fixed_boundary_ids = {support::boundary::bottom};
   ExplicitDynamics<2> engine(mesh, parameters, support::elastic_soil());
@@ -44,7 +43,8 @@ TEST(EnergyConservation, ElasticFreeVibrationKeepsTotalEnergy)
     {
       engine.advance();
       const EnergyBalance e = engine.energy_balance();
-      largest_drift = std::max(largest_drift, std::abs(e.kinetic + e.elastic_energy_change - initial) / initial);
+      largest_drift =
+          std::max(largest_drift, std::abs(e.kinetic + e.elastic_energy_change - initial) / initial);
       largest_residual = std::max(largest_residual, std::abs(e.residual()) / initial);
       largest_dissipation = std::max(largest_dissipation, std::abs(e.viscous_dissipation()) / initial);
       largest_stored = std::max(largest_stored, e.elastic_energy_change / initial);

@@ -4,17 +4,15 @@
 // tractions, so nothing may move: the stresses must stay at the geostatic
 // values to round-off over many steps.
 
-#include <deal.II/base/symmetric_tensor.h>
-#include <deal.II/grid/grid_generator.h>
-#include <deal.II/grid/tria.h>
-
 #include "solver/explicit_dynamics.h"
 #include "tests/solver/solver_test_support.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
+#include <deal.II/base/symmetric_tensor.h>
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/tria.h>
+#include <gtest/gtest.h>
 
 namespace
 {
@@ -40,7 +38,8 @@ namespace
   double stress_drift(const bool geostatic_start, const unsigned int steps)
   {
     Triangulation<2> mesh;
-    GridGenerator::subdivided_hyper_rectangle(mesh, {8U, 16U}, Point<2>(0.0, 0.0), Point<2>(width, height), true);
+    GridGenerator::subdivided_hyper_rectangle(mesh, {8U, 16U}, Point<2>(0.0, 0.0), Point<2>(width, height),
+                                              true);
     ExplicitDynamicsParameters parameters;
     parameters.density = support::density;
     parameters.gravity = gravity;
@@ -55,12 +54,13 @@ namespace
 
     const double overburden = support::density * gravity * height;
     double drift = 0.0;
-    engine.for_each_quadrature_point([&](const Point<2> &x, const penetrator::materials::MaterialPointState &state) {
-      SymmetricTensor<2, 3> expected;
-      expected[1][1] = -support::density * gravity * (height - x[1]);
-      expected[0][0] = expected[2][2] = k0 * expected[1][1];
-      drift = std::max(drift, (state.stress - expected).norm() / overburden);
-    });
+    engine.for_each_quadrature_point(
+        [&](const Point<2> &x, const penetrator::materials::MaterialPointState &state) {
+          SymmetricTensor<2, 3> expected;
+          expected[1][1] = -support::density * gravity * (height - x[1]);
+          expected[0][0] = expected[2][2] = k0 * expected[1][1];
+          drift = std::max(drift, (state.stress - expected).norm() / overburden);
+        });
     return drift;
   }
 } // namespace

@@ -3,19 +3,17 @@
 // the mesh with p4est, exchanges ghost values and sums forces across ranks;
 // it must reproduce the serial energies and displacements to round-off.
 
+#include "solver/explicit_dynamics.h"
+#include "tests/solver/solver_test_support.h"
+
+#include <algorithm>
+#include <cmath>
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/tensor.h>
 #include <deal.II/distributed/tria.h>
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/tria.h>
-
-#include "solver/explicit_dynamics.h"
-#include "tests/solver/solver_test_support.h"
-
 #include <gtest/gtest.h>
-
-#include <algorithm>
-#include <cmath>
 #include <vector>
 
 namespace
@@ -49,7 +47,8 @@ namespace
       engine.advance();
 
     RunResult result{engine.energy_balance(), {}};
-    for (const Point<2> &p : {Point<2>(0.0, 2.0), Point<2>(0.25, 1.875), Point<2>(1.0, 1.0), Point<2>(1.875, 0.5)})
+    for (const Point<2> &p :
+         {Point<2>(0.0, 2.0), Point<2>(0.25, 1.875), Point<2>(1.0, 1.0), Point<2>(1.875, 0.5)})
       result.displacements.push_back(engine.displacement_at(p));
     return result;
   }
@@ -86,5 +85,6 @@ TEST(MpiParity, TwoRanksReproduceOneRank)
   for (const auto &u : serial.displacements)
     largest = std::max(largest, u.norm());
   for (unsigned int k = 0; k < serial.displacements.size(); ++k)
-    EXPECT_LE((serial.displacements[k] - distributed.displacements[k]).norm(), 1e-9 * largest) << "point " << k;
+    EXPECT_LE((serial.displacements[k] - distributed.displacements[k]).norm(), 1e-9 * largest)
+        << "point " << k;
 }

@@ -4,17 +4,15 @@
 // changing shape, with particle velocity v_z(d, t) = -p(t - d / c) / (rho c)
 // at depth d, until it meets the bottom.
 
-#include <deal.II/base/tensor.h>
-#include <deal.II/grid/grid_generator.h>
-#include <deal.II/grid/tria.h>
-
 #include "solver/explicit_dynamics.h"
 #include "tests/solver/solver_test_support.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
+#include <deal.II/base/tensor.h>
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/tria.h>
+#include <gtest/gtest.h>
 
 namespace
 {
@@ -37,9 +35,9 @@ namespace
 
   struct WaveErrors
   {
-    double waveform;    // max |v - v_exact| over the history, relative to the peak velocity
-    double amplitude;   // relative error of the peak velocity
-    double arrival;     // error of the time of the peak, relative to the travel time
+    double waveform;  // max |v - v_exact| over the history, relative to the peak velocity
+    double amplitude; // relative error of the peak velocity
+    double arrival;   // error of the time of the peak, relative to the travel time
   };
 
   WaveErrors run_column(const unsigned int n_cells)

@@ -7,16 +7,14 @@
 // value on the axis, w(H) = P (1 + nu) (3 - 2 nu) / (2 pi E H) (2.7 % of the
 // punch settlement here); the oracle is Sneddon's settlement minus w(H).
 
-#include <deal.II/base/tensor.h>
-#include <deal.II/grid/grid_generator.h>
-#include <deal.II/grid/tria.h>
-
 #include "solver/explicit_dynamics.h"
 #include "tests/solver/solver_test_support.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <deal.II/base/tensor.h>
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/tria.h>
+#include <gtest/gtest.h>
 #include <vector>
 
 namespace
@@ -62,10 +60,10 @@ TEST(RigidPunch, SettlementMatchesSneddon)
   const double transit = domain_size / support::p_wave_speed();
   const double ramp = 8.0 * transit, settlement = 1e-4; // m: strain ~ 1e-3 at the edge, small
   engine.prescribe_velocity(
-    [](const Point<2> &x) { return std::abs(x[1]) < 1e-12 && x[0] <= punch_radius * (1.0 + 1e-9); }, 1,
-    [&](const double t) {
-      return t < ramp ? -settlement / ramp * (1.0 - std::cos(2.0 * M_PI * t / ramp)) : 0.0;
-    });
+      [](const Point<2> &x) { return std::abs(x[1]) < 1e-12 && x[0] <= punch_radius * (1.0 + 1e-9); }, 1,
+      [&](const double t) {
+        return t < ramp ? -settlement / ramp * (1.0 - std::cos(2.0 * M_PI * t / ramp)) : 0.0;
+      });
 
   while (engine.time() < ramp)
     engine.advance();
@@ -82,8 +80,8 @@ TEST(RigidPunch, SettlementMatchesSneddon)
   const double nu = support::poissons_ratio, e = support::youngs_modulus;
   const double expected = load * (1.0 - nu * nu) / (2.0 * punch_radius * e) -
                           load * (1.0 + nu) * (3.0 - 2.0 * nu) / (2.0 * M_PI * e * domain_size);
-  std::printf("%u steps: load %.2f N, settlement %.4e m, Sneddon %.4e m, relative error %.4f\n", engine.step_number(),
-              load, measured, expected, measured / expected - 1.0);
+  std::printf("%u steps: load %.2f N, settlement %.4e m, Sneddon %.4e m, relative error %.4f\n",
+              engine.step_number(), load, measured, expected, measured / expected - 1.0);
   EXPECT_NEAR(measured, settlement, 1e-9 * settlement);
   // Remaining errors: the discrete punch edge (the loaded region reaches
   // about a third of a cell beyond r = a: ~ 2 % at a/16), the roller side and
