@@ -12,3 +12,4 @@ add_gtest(test_rigid_punch SOURCES test_rigid_punch.cc DEPENDS solver solver_tes
 add_gtest(test_output SOURCES test_output.cc DEPENDS solver solver_test_main LABELS unit MPI_RANKS 2)
 add_gtest(test_explicit_dynamics_parameters SOURCES test_explicit_dynamics_parameters.cc
   DEPENDS solver GTest::gtest_main LABELS unit)
+add_gtest(test_time_step_and_bulk_viscosity SOURCES test_time_step_and_bulk_viscosity.cc DEPENDS solver solver_test_main LABELS unit)
