@@ -13,3 +13,4 @@ add_gtest(test_output SOURCES test_output.cc DEPENDS solver solver_test_main LAB
 add_gtest(test_explicit_dynamics_parameters SOURCES test_explicit_dynamics_parameters.cc
   DEPENDS solver GTest::gtest_main LABELS unit)
 add_gtest(test_time_step_and_bulk_viscosity SOURCES test_time_step_and_bulk_viscosity.cc DEPENDS solver solver_test_main LABELS unit)
+add_gtest(test_nodal_force_callback SOURCES test_nodal_force_callback.cc DEPENDS solver solver_test_main LABELS unit)

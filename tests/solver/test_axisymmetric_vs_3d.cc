@@ -118,11 +118,11 @@ TEST(AxisymmetricVs3D, SameProblemAgreesWithinDiscretisationError)
   // its change under refinement (measured: 4 % for the energy input, 3.5 %
   // rms for the kinetic history, which carries the ringing of the free end).
   // The energy input is set by the axial resolution, equal in both models:
-  // measured agreement 2e-5, bound a quarter of the axisymmetric error. The
-  // 3D cross-section (16-gon of distorted hexahedra) adds its own error to the
-  // kinetic history (measured 5.2 % rms): bound twice the axisymmetric error.
-  // A missing hoop term or r-weighting changes the lateral stiffness and mass
-  // of the axisymmetric model at order nu and 1, beyond these bounds.
-  EXPECT_LT(input_difference, 0.25 * input_discretisation);
-  EXPECT_LT(kinetic_difference, 2.0 * kinetic_discretisation);
+  // measured agreement 2e-5. The 3D cross-section (16-gon of distorted
+  // hexahedra) adds its own error to the kinetic history: measured 5.2 % rms.
+  // Sensitivity, checked by dropping the axisymmetric hoop force: the input
+  // then differs by 9e-3 and the history by 11 %, so the bounds sit between.
+  EXPECT_LT(input_difference, 1e-3);
+  EXPECT_LT(kinetic_difference, 0.075);
+  EXPECT_LT(kinetic_difference, 2.5 * kinetic_discretisation);
 }

@@ -4,17 +4,15 @@
 // step wave, v = p / (rho c), which the bulk viscosity must keep while it
 // removes the overshoot (Gibbs ringing) behind the front.
 
-#include <deal.II/base/tensor.h>
-#include <deal.II/grid/grid_generator.h>
-#include <deal.II/grid/tria.h>
-
 #include "solver/explicit_dynamics.h"
 #include "tests/solver/solver_test_support.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
+#include <deal.II/base/tensor.h>
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/tria.h>
+#include <gtest/gtest.h>
 #include <stdexcept>
 
 namespace
@@ -25,10 +23,10 @@ namespace
 
   struct StepWave
   {
-    double overshoot;         // largest velocity behind the front over the jump value, minus one
-    double plateau_error;     // relative error of the mean velocity well behind the front
-    double viscous_share;     // viscous dissipation over the work put in
-    double residual;          // energy audit residual over the work put in
+    double overshoot;     // largest velocity behind the front over the jump value, minus one
+    double plateau_error; // relative error of the mean velocity well behind the front
+    double viscous_share; // viscous dissipation over the work put in
+    double residual;      // energy audit residual over the work put in
   };
 
   /// A pressure step p on the top of a laterally confined column, observed at half depth.
@@ -36,15 +34,17 @@ namespace
   {
     constexpr double height = 1.0, h = 0.01, pressure = 2e5, depth = 0.5;
     Triangulation<2> mesh;
-    GridGenerator::subdivided_hyper_rectangle(mesh, {1U, 100U}, Point<2>(0.0, 0.0), Point<2>(h, height), true);
+    GridGenerator::subdivided_hyper_rectangle(mesh, {1U, 100U}, Point<2>(0.0, 0.0), Point<2>(h, height),
+                                              true);
     ExplicitDynamicsParameters parameters = support::undamped_parameters();
     parameters.linear_bulk_viscosity = linear;
     parameters.quadratic_bulk_viscosity = quadratic;
     parameters.roller_boundary_ids = {support::boundary::outer};
     parameters.fixed_boundary_ids = {support::boundary::bottom};
     ExplicitDynamics<2> engine(mesh, parameters, support::elastic_soil());
-    engine.add_boundary_traction(support::boundary::top,
-                                 [](const double, const Point<2> &) { return Tensor<1, 2>({0.0, -pressure}); });
+    engine.add_boundary_traction(support::boundary::top, [](const double, const Point<2> &) {
+      return Tensor<1, 2>({0.0, -pressure});
+    });
     const double c = support::p_wave_speed(), jump = pressure / (support::density * c);
     const double arrival = depth / c;
     double largest = 0.0, plateau = 0.0;
@@ -74,12 +74,14 @@ TEST(TimeStep, EqualsTheQ1StabilityLimitOnUniformMeshes)
   parameters.cfl_safety_factor = 0.8;
 
   Triangulation<2> square;
-  GridGenerator::subdivided_hyper_rectangle(square, {4U, 4U}, Point<2>(0.0, 0.0), Point<2>(4 * h, 4 * h), true);
+  GridGenerator::subdivided_hyper_rectangle(square, {4U, 4U}, Point<2>(0.0, 0.0), Point<2>(4 * h, 4 * h),
+                                            true);
   const ExplicitDynamics<2> axisymmetric(square, parameters, support::elastic_soil());
   EXPECT_NEAR(axisymmetric.stable_time_step(), 0.8 * h / (c * std::sqrt(2.0)), 1e-12 * h / c);
 
   Triangulation<3> cube;
-  GridGenerator::subdivided_hyper_rectangle(cube, {2U, 2U, 2U}, Point<3>(), Point<3>(2 * h, 2 * h, 2 * h), true);
+  GridGenerator::subdivided_hyper_rectangle(cube, {2U, 2U, 2U}, Point<3>(), Point<3>(2 * h, 2 * h, 2 * h),
+                                            true);
   const ExplicitDynamics<3> solid(cube, parameters, support::elastic_soil());
   EXPECT_NEAR(solid.stable_time_step(), 0.8 * h / (c * std::sqrt(3.0)), 1e-12 * h / c);
 }
@@ -97,9 +99,10 @@ TEST(BulkViscosity, DampsTheOvershootAndKeepsTheJumpCondition)
 {
   const StepWave plain = step_wave(0.0, 0.0);
   const StepWave damped = step_wave(0.06, 1.5);
-  std::printf("overshoot %.3f -> %.3f, plateau error %.4f -> %.4f, viscous share %.2e -> %.2e, residual %.1e\n",
-              plain.overshoot, damped.overshoot, plain.plateau_error, damped.plateau_error, plain.viscous_share,
-              damped.viscous_share, damped.residual);
+  std::printf(
+      "overshoot %.3f -> %.3f, plateau error %.4f -> %.4f, viscous share %.2e -> %.2e, residual %.1e\n",
+      plain.overshoot, damped.overshoot, plain.plateau_error, damped.plateau_error, plain.viscous_share,
+      damped.viscous_share, damped.residual);
   // Without viscosity central differences ring behind a step (measured
   // overshoot: see the printout); the default coefficients must at least halve it.
   EXPECT_LT(damped.overshoot, 0.5 * plain.overshoot);
