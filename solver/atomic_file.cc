@@ -7,8 +7,7 @@
 
 namespace penetrator::solver
 {
-  void write_file_atomically(const std::string &path,
-                             const std::function<void(std::ostream &)> &write_content)
+  void write_file_atomically(const std::string &path, const std::function<void(std::ostream &)> &write_content)
   {
     const std::string temporary_path = path + ".partial." + std::to_string(::getpid());
     {

@@ -14,6 +14,5 @@ namespace penetrator::solver
    *
    * Throws std::runtime_error naming the file when it cannot be written.
    */
-  void write_file_atomically(const std::string &path,
-                             const std::function<void(std::ostream &)> &write_content);
+  void write_file_atomically(const std::string &path, const std::function<void(std::ostream &)> &write_content);
 } // namespace penetrator::solver
