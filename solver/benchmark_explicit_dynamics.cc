@@ -1,6 +1,9 @@
 // Throughput of the explicit engine, axisymmetric: quadrature-point updates
 // per second (force assembly + Mohr-Coulomb update + time step), on one rank
-// and on all ranks of the run, and the parallel speed-up.
+// and on all ranks of the run, and the parallel speed-up. On a machine shared
+// with other jobs the wall-clock figures depend on their load; the CPU-time
+// figures (process CPU time summed over the ranks; MPI busy-waits, so waiting
+// counts) estimate what an otherwise idle machine would give.
 //
 //   mpirun -np 2 ./benchmark_explicit_dynamics [cells per direction] [steps]
 
@@ -10,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/tensor.h>
 #include <deal.II/distributed/tria.h>
@@ -21,8 +25,14 @@ namespace
   using namespace dealii;
   using namespace penetrator::solver;
 
-  /// Seconds for `steps` steps of a geostatic block under a yielding surface load.
-  double time_steps(const MPI_Comm communicator, const unsigned int cells, const unsigned int steps,
+  struct Timing
+  {
+    double wall_seconds;
+    double cpu_seconds; ///< summed over the ranks
+  };
+
+  /// Timing of `steps` steps of a geostatic block under a yielding surface load.
+  Timing time_steps(const MPI_Comm communicator, const unsigned int cells, const unsigned int steps,
                     dealii::types::global_dof_index &n_points)
   {
     parallel::distributed::Triangulation<2> mesh(communicator);
@@ -41,10 +51,13 @@ namespace
     n_points = engine.n_quadrature_points();
     MPI_Barrier(communicator);
     const auto start = std::chrono::steady_clock::now();
+    const std::clock_t cpu_start = std::clock();
     for (unsigned int n = 0; n < steps; ++n)
       engine.advance();
+    const double cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     MPI_Barrier(communicator);
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return {std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+            Utilities::MPI::sum(cpu_seconds, communicator)};
   }
 } // namespace
 
@@ -59,26 +72,33 @@ int main(int argc, char **argv)
   MPI_Comm first_rank_only;
   MPI_Comm_split(MPI_COMM_WORLD, rank == 0 ? 0 : MPI_UNDEFINED, 0, &first_rank_only);
   dealii::types::global_dof_index n_points = 0;
-  double serial_seconds = 0.0;
+  Timing serial{0.0, 0.0};
   if (rank == 0)
     {
-      serial_seconds = time_steps(first_rank_only, cells, steps, n_points);
+      serial = time_steps(first_rank_only, cells, steps, n_points);
       MPI_Comm_free(&first_rank_only);
     }
   MPI_Barrier(MPI_COMM_WORLD);
-  const double parallel_seconds = time_steps(MPI_COMM_WORLD, cells, steps, n_points);
+  const Timing parallel = time_steps(MPI_COMM_WORLD, cells, steps, n_points);
 
   if (rank == 0)
     {
       const double updates = static_cast<double>(n_points) * steps;
       std::printf("axisymmetric Q1, %u x %u cells, %llu quadrature points, %u steps\n", cells, cells,
                   static_cast<unsigned long long>(n_points), steps);
-      std::printf("1 rank : %.3f s, %.2f million quadrature-point updates/s\n", serial_seconds,
-                  updates / serial_seconds * 1e-6);
-      std::printf("%u ranks: %.3f s, %.2f million quadrature-point updates/s (%.2f million per core)\n",
-                  n_ranks, parallel_seconds, updates / parallel_seconds * 1e-6,
-                  updates / parallel_seconds * 1e-6 / n_ranks);
-      std::printf("speed-up on %u ranks: %.2f\n", n_ranks, serial_seconds / parallel_seconds);
+      const double million = 1e-6;
+      std::printf(
+          "1 rank : wall %.3f s, %.2f million quadrature-point updates/s; CPU %.3f s, %.2f million/s\n",
+          serial.wall_seconds, updates / serial.wall_seconds * million, serial.cpu_seconds,
+          updates / serial.cpu_seconds * million);
+      std::printf("%u ranks: wall %.3f s, %.2f million quadrature-point updates/s (%.2f million per core); "
+                  "CPU %.3f s, %.2f million per core-second\n",
+                  n_ranks, parallel.wall_seconds, updates / parallel.wall_seconds * million,
+                  updates / parallel.wall_seconds * million / n_ranks, parallel.cpu_seconds,
+                  updates / parallel.cpu_seconds * million);
+      std::printf("speed-up on %u ranks: wall %.2f; from CPU time %.2f\n", n_ranks,
+                  serial.wall_seconds / parallel.wall_seconds,
+                  n_ranks * serial.cpu_seconds / parallel.cpu_seconds);
     }
   return 0;
 }

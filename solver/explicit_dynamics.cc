@@ -240,6 +240,8 @@ namespace penetrator::solver
       , dof_handler(triangulation)
   {
     parameters.validate();
+    AssertThrow(!triangulation.has_hanging_nodes(),
+                ExcMessage("The explicit engine needs a conforming mesh (no hanging nodes)"));
     dof_handler.distribute_dofs(fe);
     IndexSet active_dofs;
     DoFTools::extract_locally_active_dofs(dof_handler, active_dofs);

@@ -22,18 +22,6 @@ namespace
 
   constexpr double width = 2.0, height = 4.0, gravity = 9.81;
 
-  /// The reference regolith (DESIGN.md): it yields for real, so the start must not disturb it.
-  penetrator::materials::MohrCoulombParameters reference_soil()
-  {
-    penetrator::materials::MohrCoulombParameters soil;
-    soil.youngs_modulus = 20e6;
-    soil.poissons_ratio = 0.3;
-    soil.cohesion = 8e3;
-    soil.friction_angle = 45.0 * M_PI / 180.0;
-    soil.dilatancy_angle = 15.0 * M_PI / 180.0;
-    return soil;
-  }
-
   /// Largest |sigma - sigma_geostatic| over all quadrature points after `steps` steps, over rho g H.
   double stress_drift(const bool geostatic_start, const unsigned int steps)
   {
@@ -44,7 +32,9 @@ namespace
     parameters.density = support::density;
     parameters.gravity = gravity;
     parameters.absorbing_boundary_ids = {support::boundary::outer, support::boundary::bottom};
-    const auto soil = reference_soil();
+    // The defaults are the reference regolith of DESIGN.md (c = 8 kPa, phi = 45 deg):
+    // it yields for real, so the start must not disturb it.
+    const penetrator::materials::MohrCoulombParameters soil;
     ExplicitDynamics<2> engine(mesh, parameters, soil);
     const double k0 = 1.0 - std::sin(soil.friction_angle);
     if (geostatic_start)
