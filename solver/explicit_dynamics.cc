@@ -191,7 +191,6 @@ namespace penetrator::solver
         previous_external_force;
     std::vector<char> constrained;
 
-    std::vector<FacePoint> absorbing_face_points;
     double local_elastic_energy = 0.0;
     double local_plastic_work = 0.0;
     /// Dashpot work of the last velocity update on this rank, not yet summed.

@@ -23,6 +23,8 @@ namespace
   constexpr double column_height = 1.0;   // m
   constexpr double pulse_pressure = 1e3;  // Pa: strain 4e-5, geometric nonlinearity negligible
   constexpr double pulse_duration = 2e-3; // s: a wavelength of 0.24 m
+
+  /// sin^4: three continuous derivatives, so pointwise errors converge at the scheme's full order.
   constexpr double observation_depth = 0.5;
 
   double pulse(const double t)
@@ -30,7 +32,7 @@ namespace
     if (t <= 0.0 || t >= pulse_duration)
       return 0.0;
     const double s = std::sin(M_PI * t / pulse_duration);
-    return pulse_pressure * s * s;
+    return pulse_pressure * s * s * s * s;
   }
 
   struct WaveErrors
@@ -92,16 +94,38 @@ TEST(PWaveColumn, MatchesDAlembertAndConvergesUnderRefinement)
               fine.waveform, coarse.amplitude, fine.amplitude, coarse.arrival, fine.arrival);
 
   // Central differences with lumped mass are second-order accurate: halving h
-  // must cut the errors by well over the 0.6 allowed here (measured: 2.7x for
-  // the waveform, 4.5x for the amplitude). On the fine mesh (48 elements per
-  // wavelength) the measured errors are 0.8 % (waveform) and 0.13 %
-  // (amplitude); the bounds leave a factor 2-4 for compiler/platform noise
-  // while still failing for a wrong wave speed (5 % off would move the arrival
-  // by 5 % and the waveform by tens of per cent). The arrival is resolved to
-  // one sampled step (dt / travel time ~ 0.6 %), hence 1 %.
-  EXPECT_LT(fine.waveform, 0.6 * coarse.waveform);
-  EXPECT_LT(fine.amplitude, 0.6 * coarse.amplitude);
+  // must cut the errors by well over the 0.35 allowed here (measured: 4.2x
+  // for the waveform, 4.1x for the amplitude). On the fine mesh (48 elements
+  // per wavelength) the measured errors are 0.9 % (waveform) and 0.18 %
+  // (amplitude); the bounds leave a factor 1.7-2.8 for platform noise while
+  // failing for a wrong wave speed (5 % off would move the arrival by 5 % and
+  // the waveform by tens of per cent). The arrival is resolved to one sampled
+  // step (dt / travel time ~ 0.6 %), hence 1 %.
+  EXPECT_LT(fine.waveform, 0.35 * coarse.waveform);
+  EXPECT_LT(fine.amplitude, 0.35 * coarse.amplitude);
   EXPECT_LT(fine.waveform, 0.015);
   EXPECT_LT(fine.amplitude, 0.005);
   EXPECT_LT(fine.arrival, 0.01);
+}
+
+// Study (ctest -L study): the observed order of convergence over four
+// refinements. Central differences with lumped mass are second order;
+// measured 2.06, 2.07, 2.25, required above 1.8 between the finest meshes.
+TEST(PWaveColumn, DISABLED_StudyConvergenceOrder)
+{
+  double previous = 0.0;
+  for (const unsigned int n : {100U, 200U, 400U, 800U})
+    {
+      const WaveErrors errors = run_column(n);
+      std::printf("%4u cells: waveform %.5f amplitude %.5f arrival %.5f", n, errors.waveform,
+                  errors.amplitude, errors.arrival);
+      if (previous > 0.0)
+        std::printf("  order %.2f", std::log2(previous / errors.waveform));
+      std::printf("\n");
+      if (n == 800U)
+        {
+          EXPECT_GT(std::log2(previous / errors.waveform), 1.8);
+        }
+      previous = errors.waveform;
+    }
 }
