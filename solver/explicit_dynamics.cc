@@ -1,5 +1,6 @@
 #include "solver/explicit_dynamics.h"
 
+#include "materials/mohr_coulomb.h"
 #include "solver/atomic_file.h"
 
 #include <algorithm>

@@ -1,6 +1,7 @@
 #pragma once
 
-#include "materials/mohr_coulomb.h"
+#include "materials/material_point_state.h"
+#include "materials/mohr_coulomb_parameters.h"
 #include "solver/energy_balance.h"
 #include "solver/explicit_dynamics_parameters.h"
 
