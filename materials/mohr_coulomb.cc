@@ -34,8 +34,11 @@ namespace penetrator::materials
       return stress[0][2] == 0.0 && stress[1][2] == 0.0;
     }
 
-    /** Sorted principal values when axis 2 is principal: the in-plane pair from a 2x2 problem and the hoop
-     * value. */
+    /**
+     * Sorted principal values when axis 2 is principal: the in-plane pair
+     * from a 2x2 problem and the hoop value. radius receives the radius of
+     * the in-plane Mohr circle, which planar_principal_directions() reuses.
+     */
     std::array<double, 3> planar_principal_values(const dealii::SymmetricTensor<2, 3> &stress, double &radius)
     {
       const double mean = 0.5 * (stress[0][0] + stress[1][1]);
@@ -55,16 +58,20 @@ namespace penetrator::materials
     std::array<dealii::Tensor<1, 3>, 3>
     planar_principal_directions(const dealii::SymmetricTensor<2, 3> &stress, const double radius)
     {
-      // The major in-plane direction at angle theta, from cos 2 theta and sin 2 theta.
-      double cos_2theta = 1.0;
-      double sin_2theta = 0.0;
+      // The major in-plane eigenvector is (hd + radius, s01) or, equivalently,
+      // (s01, radius - hd) with hd = (s00 - s11) / 2; taking the one without
+      // cancellation keeps it accurate when the major axis is near either axis.
+      const double half_difference = 0.5 * (stress[0][0] - stress[1][1]);
+      double cos_theta = 1.0;
+      double sin_theta = 0.0;
       if (radius > 0.0)
         {
-          cos_2theta = 0.5 * (stress[0][0] - stress[1][1]) / radius;
-          sin_2theta = stress[0][1] / radius;
+          const double x = half_difference >= 0.0 ? half_difference + radius : stress[0][1];
+          const double y = half_difference >= 0.0 ? stress[0][1] : radius - half_difference;
+          const double length = std::sqrt(x * x + y * y);
+          cos_theta = x / length;
+          sin_theta = y / length;
         }
-      const double cos_theta = std::sqrt(std::max(0.0, 0.5 * (1.0 + cos_2theta)));
-      const double sin_theta = std::copysign(std::sqrt(std::max(0.0, 0.5 * (1.0 - cos_2theta))), sin_2theta);
       dealii::Tensor<1, 3> major;
       major[0] = cos_theta;
       major[1] = sin_theta;
@@ -82,6 +89,44 @@ namespace penetrator::materials
         return {{major, hoop, minor}};
       return {{major, minor, hoop}};
     }
+
+    /**
+     * The derivative of the isotropic tensor function sigma = sum_i s_i(t) E_i
+     * of the trial stress with eigenvalues t_i and eigenprojections
+     * E_i = n_i x n_i: sum_ij (ds_i/dt_j) E_i x E_j for the values, plus
+     * sum_{i != j} (s_i - s_j) / (t_i - t_j) E_i A E_j for the turning
+     * eigenvectors, with the limit ds_i/dt_i - ds_i/dt_j for equal t_i, t_j.
+     */
+    dealii::SymmetricTensor<4, 3> spectral_derivative(const std::array<double, 3> &trial,
+                                                      const std::array<double, 3> &returned,
+                                                      const std::array<dealii::Tensor<1, 3>, 3> &directions,
+                                                      const MohrCoulombReturn::PrincipalJacobian &jacobian)
+    {
+      std::array<dealii::SymmetricTensor<2, 3>, 3> projections;
+      for (unsigned int i = 0; i < 3; ++i)
+        projections[i] = dealii::symmetrize(dealii::outer_product(directions[i], directions[i]));
+
+      const double scale = std::abs(trial[0]) + std::abs(trial[1]) + std::abs(trial[2]);
+      dealii::SymmetricTensor<4, 3> derivative;
+      for (unsigned int i = 0; i < 3; ++i)
+        for (unsigned int j = 0; j < 3; ++j)
+          {
+            derivative += jacobian[i][j] * dealii::outer_product(projections[i], projections[j]);
+            if (i == j)
+              continue;
+            const double gap = trial[i] - trial[j];
+            const double ratio = std::abs(gap) > 1e-9 * scale ? (returned[i] - returned[j]) / gap
+                                                              : jacobian[i][i] - jacobian[i][j];
+            for (unsigned int k = 0; k < 3; ++k)
+              for (unsigned int l = k; l < 3; ++l)
+                for (unsigned int m = 0; m < 3; ++m)
+                  for (unsigned int n = m; n < 3; ++n)
+                    derivative[k][l][m][n] += ratio * 0.5 *
+                                              (projections[i][k][m] * projections[j][n][l] +
+                                               projections[i][k][n] * projections[j][m][l]);
+          }
+      return derivative;
+    }
   } // namespace
 
   MohrCoulomb::MohrCoulomb(const MohrCoulombParameters &parameters)
@@ -98,9 +143,13 @@ namespace penetrator::materials
 
   double MohrCoulomb::yield_function(const dealii::SymmetricTensor<2, 3> &stress) const
   {
-    double radius;
-    return principal_return_.yield_function(
-        has_principal_axis_2(stress) ? planar_principal_values(stress, radius) : dealii::eigenvalues(stress));
+    if (has_principal_axis_2(stress))
+      {
+        double radius;
+        return principal_return_.yield_function(planar_principal_values(stress, radius));
+      }
+    const auto pairs = dealii::eigenvectors(stress, dealii::SymmetricTensorEigenvectorMethod::hybrid);
+    return principal_return_.yield_function({{pairs[0].first, pairs[1].first, pairs[2].first}});
   }
 
   StressUpdateResult MohrCoulomb::update(const dealii::Tensor<2, 3> &increment_gradient,
@@ -109,30 +158,77 @@ namespace penetrator::materials
     const dealii::SymmetricTensor<2, 3> strain_increment = dealii::symmetrize(increment_gradient);
     state.stress =
         rotated(state.stress, hughes_winget_rotation(increment_gradient)) + elastic_stress(strain_increment);
-    return return_to_yield_surface(state);
+    return return_mapping(state, nullptr);
+  }
+
+  StressUpdateResult MohrCoulomb::update(const dealii::Tensor<2, 3> &increment_gradient,
+                                         MaterialPointState &state,
+                                         dealii::SymmetricTensor<4, 3> &consistent_tangent) const
+  {
+    const dealii::SymmetricTensor<2, 3> strain_increment = dealii::symmetrize(increment_gradient);
+    state.stress =
+        rotated(state.stress, hughes_winget_rotation(increment_gradient)) + elastic_stress(strain_increment);
+    dealii::SymmetricTensor<4, 3> derivative;
+    const StressUpdateResult result = return_mapping(state, &derivative);
+
+    // With D = lambda 1 x 1 + 2 mu I: derivative : D = 2 mu derivative + lambda (derivative : 1) x 1.
+    dealii::SymmetricTensor<2, 3> derivative_of_trace;
+    for (unsigned int k = 0; k < 3; ++k)
+      for (unsigned int l = k; l < 3; ++l)
+        derivative_of_trace[k][l] = derivative[k][l][0][0] + derivative[k][l][1][1] + derivative[k][l][2][2];
+    consistent_tangent = 2.0 * principal_return_.shear_modulus() * derivative +
+                         principal_return_.lame_lambda() *
+                             dealii::outer_product(derivative_of_trace, dealii::unit_symmetric_tensor<3>());
+    return result;
   }
 
   StressUpdateResult MohrCoulomb::return_to_yield_surface(MaterialPointState &state) const
   {
+    return return_mapping(state, nullptr);
+  }
+
+  StressUpdateResult MohrCoulomb::return_mapping(MaterialPointState &state,
+                                                 dealii::SymmetricTensor<4, 3> *derivative) const
+  {
     state.yielded_in_step = false;
     StressUpdateResult result;
-    const bool planar = has_principal_axis_2(state.stress);
-    double radius = 0.0;
-    std::array<double, 3> trial =
-        planar ? planar_principal_values(state.stress, radius) : dealii::eigenvalues(state.stress);
-    std::array<double, 3> principal_stress = trial;
-    result.return_type = principal_return_.return_map(principal_stress);
-    if (result.return_type == ReturnType::elastic)
+    const auto elastic = [&]() {
+      if (derivative != nullptr)
+        *derivative = dealii::identity_tensor<3>();
       return result;
+    };
 
-    // Directions are needed only now, after the cheap elastic check.
+    // In (sigma_1 - sigma_3) + (sigma_1 + sigma_3) sin(phi) - 2 c cos(phi) the
+    // deviatoric part is at most 2 sqrt(J2) sqrt(1 + sin^2(phi) / 3) (Cauchy–
+    // Schwarz on the deviatoric plane), so this cheap test settles most
+    // elastic states before any eigenvalue is computed.
+    const double mean_stress = dealii::trace(state.stress) / 3.0;
+    const dealii::SymmetricTensor<2, 3> deviatoric_stress = dealii::deviator(state.stress);
+    const double j2 = 0.5 * dealii::scalar_product(deviatoric_stress, deviatoric_stress);
+    const double round_off = 1e-12 * (std::abs(mean_stress) + std::sqrt(j2));
+    if (principal_return_.is_inside_inscribed_cone(mean_stress, j2, round_off))
+      return elastic();
+
+    std::array<double, 3> trial;
+    std::array<double, 3> principal_stress;
     std::array<dealii::Tensor<1, 3>, 3> directions;
-    if (planar)
-      directions = planar_principal_directions(state.stress, radius);
+    MohrCoulombReturn::PrincipalJacobian jacobian;
+    MohrCoulombReturn::PrincipalJacobian *const jacobian_wanted = derivative != nullptr ? &jacobian : nullptr;
+    if (has_principal_axis_2(state.stress))
+      {
+        double radius;
+        trial = planar_principal_values(state.stress, radius);
+        principal_stress = trial;
+        result.return_type = principal_return_.return_map(principal_stress, jacobian_wanted);
+        if (result.return_type == ReturnType::elastic)
+          return elastic();
+        directions = planar_principal_directions(state.stress, radius);
+      }
     else
       {
-        // Return the eigenvalues that belong to the eigenvectors; the quick
-        // ones above may differ in the last digits.
+        // Not deal.II's closed-form eigenvalues: near repeated values they
+        // are only accurate to about 1e-8 of the deviatoric stress, too
+        // coarse to decide yielding.
         const auto pairs =
             dealii::eigenvectors(state.stress, dealii::SymmetricTensorEigenvectorMethod::hybrid);
         for (unsigned int i = 0; i < 3; ++i)
@@ -141,8 +237,13 @@ namespace penetrator::materials
             directions[i] = pairs[i].second;
           }
         principal_stress = trial;
-        result.return_type = principal_return_.return_map(principal_stress);
+        result.return_type = principal_return_.return_map(principal_stress, jacobian_wanted);
+        if (result.return_type == ReturnType::elastic)
+          return elastic();
       }
+
+    if (derivative != nullptr)
+      *derivative = spectral_derivative(trial, principal_stress, directions, jacobian);
 
     const std::array<double, 3> corrector = {
         {trial[0] - principal_stress[0], trial[1] - principal_stress[1], trial[2] - principal_stress[2]}};

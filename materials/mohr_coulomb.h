@@ -11,13 +11,17 @@
  *   MaterialPointState state;           // stress + plastic history (material_point_state.h)
  *   const StressUpdateResult r = soil.update(increment_gradient, state);
  *   r.return_type, r.plastic_dissipation
+ *   soil.update(increment_gradient, state, tangent);   // also the consistent tangent (implicit steps)
  *
  * increment_gradient is grad(Delta u), the gradient of the displacement
  * increment over the step, taken with respect to the MIDPOINT configuration
  * x^{n+1/2} = (x^n + x^{n+1}) / 2, as a 3x3 tensor (for the axisymmetric
  * solver [[d du_r/dr, d du_r/dz, 0], [d du_z/dr, d du_z/dz, 0], [0, 0, du_r/r]]
- * on the axes (r, z, theta)). midpoint_increment_gradient() in
- * objective_rotation.h builds it from F_old and F_new.
+ * on the axes (r, z, theta), u_r / r with r of the same configuration).
+ * objective_rotation.h builds it from F_old and F_new
+ * (midpoint_increment_gradient) or, exactly, from the gradient taken on the
+ * end-of-step configuration where an explicit solver evaluates its forces
+ * (midpoint_gradient_from_end) or on the start one.
  * Why the midpoint: with it, the Hughes–Winget rotation used for the Jaumann
  * rate is exactly the rotation of a rigid-body motion of any angle below 180
  * degrees, and the strain increment sym(grad Delta u) is the midpoint-rule
@@ -71,6 +75,15 @@ namespace penetrator::materials
                               MaterialPointState &state) const;
 
     /**
+     * As update(), and also gives the consistent tangent
+     * d sigma_new / d sym(increment_gradient) in Pa with the rotation held
+     * fixed (the elastic stiffness for an elastic step). Slower than update():
+     * for implicit steps and tests, not for the explicit loop.
+     */
+    StressUpdateResult update(const dealii::Tensor<2, 3> &increment_gradient, MaterialPointState &state,
+                              dealii::SymmetricTensor<4, 3> &consistent_tangent) const;
+
+    /**
      * The return mapping alone, on a trial stress already in the current
      * frame: replaces state.stress with the admissible stress and accumulates
      * the plastic history of the difference.
@@ -98,6 +111,10 @@ namespace penetrator::materials
     const MohrCoulombReturn &principal_return() const { return principal_return_; }
 
   private:
+    /** The return of state.stress; the derivative d sigma / d sigma_trial goes to derivative if given. */
+    StressUpdateResult return_mapping(MaterialPointState &state,
+                                      dealii::SymmetricTensor<4, 3> *derivative) const;
+
     MohrCoulombParameters parameters_;
     MohrCoulombReturn principal_return_;
   };

@@ -3,6 +3,7 @@
 #include "materials/mohr_coulomb_parameters.h"
 
 #include <array>
+#include <cmath>
 
 namespace penetrator::materials
 {
@@ -47,8 +48,9 @@ namespace penetrator::materials
    * the plastic potential g = N_psi sigma_1 - sigma_3 with the dilatancy angle
    * psi, and the cut-off t = sigma_1 - T (associated).
    *
-   * The four Mohr–Coulomb returns are chosen by the geometric criteria of
-   * Clausen, Damkilde and Andersen (2006): a return to the main plane is
+   * The four Mohr–Coulomb returns are chosen by geometric criteria in the
+   * manner of Clausen, Damkilde and Andersen's return for linear yield
+   * planes in principal stress space: a return to the main plane is
    * accepted if it stays in the sextant; otherwise the side it left through
    * selects the compression or the extension edge, and a return that would
    * pass beyond the apex along the edge goes to the apex. Below the apex a
@@ -62,16 +64,36 @@ namespace penetrator::materials
     /** Validates the parameters (see validate()). */
     explicit MohrCoulombReturn(const MohrCoulombParameters &parameters);
 
+    /** d(returned principal stress i) / d(trial principal stress j). */
+    using PrincipalJacobian = std::array<std::array<double, 3>, 3>;
+
     /**
      * Maps the sorted trial principal stresses in Pa to the admissible set in
-     * place (the result is sorted too) and says where they went.
+     * place (the result is sorted too) and says where they went. If jacobian
+     * is given, it receives the derivative of the map at the trial stress,
+     * which the consistent tangent is built from.
      */
-    ReturnType return_map(std::array<double, 3> &principal_stress) const;
+    ReturnType return_map(std::array<double, 3> &principal_stress,
+                          PrincipalJacobian *jacobian = nullptr) const;
 
     /** The Mohr–Coulomb yield function f (in Pa) of sorted principal stresses. */
     double yield_function(const std::array<double, 3> &principal_stress) const
     {
       return n_phi_ * principal_stress[0] - principal_stress[2] - cohesion_term_;
+    }
+
+    /**
+     * A sufficient test for admissibility without a spectral decomposition:
+     * whether the stress with mean mean_stress and second deviatoric
+     * invariant j2 lies in the Drucker–Prager cone inscribed in the
+     * Mohr–Coulomb cone (and below the cut-off), by at least margin (Pa).
+     * Only a filter: stresses outside it are decided by the exact surface.
+     */
+    bool is_inside_inscribed_cone(const double mean_stress, const double j2, const double margin) const
+    {
+      const double root_j2 = std::sqrt(j2);
+      return inscribed_cone_slope_ * root_j2 + sin_phi_ * mean_stress - cohesion_cos_phi_ <= -margin &&
+             mean_stress + 1.1547005383792515 * root_j2 <= cutoff_ - margin;
     }
 
     /** Principal stresses in Pa from principal strains, sigma_i = lambda tr(eps) + 2 mu eps_i. */
@@ -86,7 +108,8 @@ namespace penetrator::materials
     double tension_cutoff() const { return cutoff_; }
 
   private:
-    ReturnType return_with_tension_cutoff(std::array<double, 3> &principal_stress) const;
+    ReturnType return_with_tension_cutoff(std::array<double, 3> &principal_stress,
+                                          PrincipalJacobian *jacobian) const;
 
     bool is_admissible(const std::array<double, 3> &principal_stress, double tolerance) const;
 
@@ -98,6 +121,10 @@ namespace penetrator::materials
     double apex_;
     double cutoff_;
     bool cutoff_below_apex_;
+    double sin_phi_;
+    double cohesion_cos_phi_;
+    /** sqrt(1 + sin^2(phi) / 3): the largest value of the Mohr–Coulomb radius factor over the Lode angle. */
+    double inscribed_cone_slope_;
 
     /** Elastic stiffness times the gradient of g on the main plane: the direction of its return. */
     std::array<double, 3> main_plane_corrector_;
