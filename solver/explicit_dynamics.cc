@@ -611,7 +611,9 @@ namespace penetrator::solver
               external_force.local_element(point.dofs[v * dim + d]) +=
                   point.shape_value[v] * t[d] * point.area;
         }
-    external_force.compress(VectorOperation::add);
+    // Tractions are registered on every rank alike, so all ranks skip or join the exchange.
+    if (!tractions.empty())
+      external_force.compress(VectorOperation::add);
 
     if (nodal_force_callback)
       {
@@ -650,10 +652,10 @@ namespace penetrator::solver
         external_force.local_element(i) += force;
         reaction += force;
       }
-    drive_reaction = Utilities::MPI::sum(reaction, communicator);
 
-    // internal, external, gravity, absorbed, kinetic, elastic, plastic
-    std::array<double, 7> sums = {};
+    // internal, external, gravity, absorbed, kinetic, elastic, plastic, drive reaction:
+    // one reduction per step for all of them.
+    std::array<double, 8> sums = {};
     for (unsigned int i = 0; i < n_owned_dofs; ++i)
       {
         const double v = velocity.local_element(i);
@@ -680,7 +682,8 @@ namespace penetrator::solver
     pending_absorbed_energy = 0.0;
     sums[5] = local_elastic_energy;
     sums[6] = local_plastic_work;
-    std::array<double, 7> totals;
+    sums[7] = reaction;
+    std::array<double, 8> totals;
     MPI_Allreduce(sums.data(), totals.data(), sums.size(), MPI_DOUBLE, MPI_SUM, communicator);
     energy.internal_work += totals[0];
     energy.external_work += totals[1];
@@ -689,6 +692,7 @@ namespace penetrator::solver
     energy.kinetic = totals[4];
     energy.elastic_energy_change = totals[5] - initial_elastic_energy;
     energy.plastic_dissipation += totals[6];
+    drive_reaction = totals[7];
   }
 
   template <int dim>
@@ -890,8 +894,11 @@ namespace penetrator::solver
       m.velocity.local_element(i) = m.drive_velocity(m.current_time + 0.5 * time_step);
     for (unsigned int i = 0; i < m.n_owned_dofs; ++i)
       m.displacement.local_element(i) += time_step * m.velocity.local_element(i);
-    m.velocity.update_ghost_values();
-    m.displacement.update_ghost_values();
+    // Both exchanges in flight at once: one latency instead of two.
+    m.velocity.update_ghost_values_start(0);
+    m.displacement.update_ghost_values_start(1);
+    m.velocity.update_ghost_values_finish();
+    m.displacement.update_ghost_values_finish();
     m.current_time += time_step;
     ++m.steps;
 
