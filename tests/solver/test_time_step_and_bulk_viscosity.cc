@@ -86,6 +86,41 @@ TEST(TimeStep, EqualsTheQ1StabilityLimitOnUniformMeshes)
   EXPECT_NEAR(solid.stable_time_step(), 0.8 * h / (c * std::sqrt(3.0)), 1e-12 * h / c);
 }
 
+TEST(TimeStep, ShrinksAsTheMeshIsCompressed)
+{
+  // A laterally confined column squeezed slowly (60 wave transits) to 10 %
+  // strain: the cells are uniformly h x h (1 - strain), the density
+  // rho / (1 - strain), so dt = 0.8 / (c' |J^{-1}|_F) with
+  // c' = sqrt(M (1 - strain) / rho) (hypoelastic: the modulus stays M).
+  constexpr double h = 0.01, height = 0.2, strain = 0.1, duration = 0.1;
+  Triangulation<2> column;
+  GridGenerator::subdivided_hyper_rectangle(column, {1U, 20U}, Point<2>(0.0, 0.0), Point<2>(h, height), true);
+  ExplicitDynamicsParameters parameters = support::undamped_parameters();
+  parameters.roller_boundary_ids = {support::boundary::outer};
+  parameters.fixed_boundary_ids = {support::boundary::bottom};
+  ExplicitDynamics<2> engine(column, parameters, support::elastic_soil());
+  // Velocity (1 - cos) / duration: smooth start and stop, total travel strain * height.
+  engine.prescribe_velocity(
+      [&](const Point<2> &x) { return x[1] > height - 1e-9; }, 1,
+      [&](const double t) {
+        return t < duration ? -strain * height / duration * (1.0 - std::cos(2.0 * M_PI * t / duration)) : 0.0;
+      });
+  const double initial = engine.stable_time_step();
+  while (engine.time() < duration)
+    engine.advance();
+  const double compressed = 1.0 - strain;
+  EXPECT_NEAR(-engine.displacement_at(Point<2>(0.0, height))[1], strain * height, 1e-3 * strain * height);
+  const double c = std::sqrt(support::p_wave_modulus() * compressed / support::density);
+  const double expected = 0.8 / (c * std::sqrt(1.0 / (h * h) + 1.0 / (h * h * compressed * compressed)));
+  std::printf("dt %.4e -> %.4e s, expected %.4e s\n", initial, engine.stable_time_step(), expected);
+  // Shorter cells and a slower wave nearly cancel here (net -0.3 %), but each
+  // alone moves dt by 5-6 %: a step from the undeformed cells (with the new
+  // density) would be 5.7 % too large, one with the reference density 5 %
+  // too small. Measured agreement 1e-4 (left-over dynamics make the strain
+  // slightly nonuniform); bound 0.5 %.
+  EXPECT_NEAR(engine.stable_time_step() / expected, 1.0, 5e-3);
+}
+
 TEST(TimeStep, RefusesAStepAboveTheStableOne)
 {
   Triangulation<2> square;
