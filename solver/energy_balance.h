@@ -28,7 +28,13 @@ namespace penetrator::solver
     /// and of nodal forces handed in from outside (contact).
     double external_work = 0.0;
 
-    /// Internal work neither stored elastically nor dissipated plastically: the bulk viscosity's share.
+    /**
+     * Internal work neither stored elastically nor dissipated plastically: the
+     * bulk viscosity's share, plus two small errors: the hypoelastic update's
+     * O(strain) departure from an elastic potential, and the first-order
+     * difference between the step's trapezoidal work and the material's
+     * end-of-step plastic work.
+     */
     double viscous_dissipation() const { return internal_work - elastic_energy_change - plastic_dissipation; }
 
     double residual() const

@@ -23,3 +23,4 @@ foreach(name test_p_wave_column)
   set_tests_properties(${name}_study PROPERTIES
     LABELS study TIMEOUT 3600 ENVIRONMENT "${PENETRATOR_TEST_ENVIRONMENT}")
 endforeach()
+add_gtest(test_energy_audit_plastic SOURCES test_energy_audit_plastic.cc DEPENDS solver solver_test_main LABELS unit)
