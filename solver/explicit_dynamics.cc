@@ -769,8 +769,11 @@ namespace penetrator::solver
       stress[dim - 1][dim - 1] = vertical;
       return stress;
     };
-    for (unsigned int p = 0; p < m.states.size(); ++p)
-      m.states[p].stress = geostatic(m.point_position[p]);
+    set_quadrature_point_states([&](const Point<dim> &x) {
+      materials::MaterialPointState state;
+      state.stress = geostatic(x);
+      return state;
+    });
 
     // The far soil beyond a dashpot boundary keeps carrying the initial stress.
     typename Implementation::DistributedVector support(m.partitioner);
@@ -785,7 +788,18 @@ namespace penetrator::solver
     support.compress(VectorOperation::add);
     for (unsigned int i = 0; i < m.n_owned_dofs; ++i)
       m.support_force[i] = support.local_element(i);
+    m.compute_accelerations_and_energies(0.0, false);
+  }
 
+  template <int dim>
+  void ExplicitDynamics<dim>::set_quadrature_point_states(
+      const std::function<materials::MaterialPointState(const Point<dim> &)> &state_at)
+  {
+    Implementation &m = *impl;
+    if (m.steps > 0)
+      throw std::logic_error("set_quadrature_point_states() must come before the first step");
+    for (unsigned int p = 0; p < m.states.size(); ++p)
+      m.states[p] = state_at(m.point_position[p]);
     m.assemble_internal_forces(0.0, false);
     m.compute_accelerations_and_energies(0.0, false);
     m.take_stored_energy_as_reference();

@@ -75,6 +75,13 @@ namespace penetrator::solver
      */
     void set_geostatic_stress(double k0);
     void set_velocity(const VectorFunction &velocity);
+    /**
+     * Sets every quadrature point's state (stress, plastic history) from a
+     * function of its position, e.g. the state mapped from an old mesh when
+     * remeshing; the elastic energy of these stresses becomes the reference.
+     */
+    void set_quadrature_point_states(
+        const std::function<materials::MaterialPointState(const dealii::Point<dim> &position)> &state_at);
     void add_boundary_traction(dealii::types::boundary_id boundary_id, const TractionFunction &traction);
     void set_nodal_force_callback(const NodalForceCallback &callback);
     /**
