@@ -28,18 +28,22 @@ namespace penetrator::solver
    *
    * dim = 2 is the axisymmetric r-z half-plane (coordinate 0 = r >= 0,
    * coordinate 1 = z up, integrals weighted by 2 pi r, hoop strain u_r / r,
-   * u_r = 0 on the axis); dim = 3 is Cartesian with z the last coordinate.
+   * u_r = 0 imposed on every node at r = 0); dim = 3 is Cartesian with z
+   * the last coordinate.
    * Gravity acts in -z.
    *
    * One step (DESIGN.md): half-step velocities and new positions; at every
    * quadrature point of the new configuration the increment gradient, the
    * Mohr-Coulomb update and the internal force; external nodal forces
-   * (tractions, a hook for contact); dashpot forces from the half-step
-   * velocities; accelerations from the lumped mass; energies with the same
+   * (tractions, a hook for contact); accelerations from the lumped mass;
+   * dashpot forces with the mean of the old and new half-step velocities
+   * (solved node by node in the velocity update: a half-step-lagged dashpot
+   * is unstable where two absorbing faces meet); energies with the same
    * midpoint rule.
    *
-   * The mesh comes from outside (serial or parallel::distributed
-   * triangulation); it must stay alive as long as this object. Member
+   * The mesh comes from outside (serial, parallel::distributed or
+   * parallel::fullydistributed triangulation, conforming, straight-sided Q1
+   * cells); it must stay alive as long as this object. Member
    * functions that change the state, write output or return global values
    * (energies, values at a point) are collective over the triangulation's
    * communicator.
