@@ -1,0 +1,27 @@
+add_library(solver_test_main STATIC gtest_mpi_main.cc)
+deal_ii_setup_target(solver_test_main)
+target_link_libraries(solver_test_main GTest::gtest)
+
+add_gtest(test_p_wave_column SOURCES test_p_wave_column.cc DEPENDS solver solver_test_main LABELS unit)
+add_gtest(test_energy_conservation SOURCES test_energy_conservation.cc DEPENDS solver solver_test_main LABELS unit)
+add_gtest(test_geostatic_start SOURCES test_geostatic_start.cc DEPENDS solver solver_test_main LABELS unit)
+add_gtest(test_absorbing_boundary SOURCES test_absorbing_boundary.cc DEPENDS solver solver_test_main LABELS unit)
+add_gtest(test_mpi_parity SOURCES test_mpi_parity.cc DEPENDS solver solver_test_main LABELS unit MPI_RANKS 2)
+add_gtest(test_axisymmetric_vs_3d SOURCES test_axisymmetric_vs_3d.cc DEPENDS solver solver_test_main LABELS unit)
+add_gtest(test_rigid_punch SOURCES test_rigid_punch.cc DEPENDS solver solver_test_main LABELS integration)
+add_gtest(test_output SOURCES test_output.cc DEPENDS solver solver_test_main LABELS unit MPI_RANKS 2)
+add_gtest(test_explicit_dynamics_parameters SOURCES test_explicit_dynamics_parameters.cc
+  DEPENDS solver GTest::gtest_main LABELS unit)
+add_gtest(test_time_step_and_bulk_viscosity SOURCES test_time_step_and_bulk_viscosity.cc DEPENDS solver solver_test_main LABELS unit)
+add_gtest(test_nodal_force_callback SOURCES test_nodal_force_callback.cc DEPENDS solver solver_test_main LABELS unit)
+
+# Long verification runs of the same executables (ctest -L study): their
+# DISABLED_Study* tests, skipped in the default runs.
+foreach(name test_p_wave_column)
+  add_test(NAME ${name}_study
+    COMMAND ${name} --gtest_also_run_disabled_tests --gtest_filter=*DISABLED_Study*)
+  set_tests_properties(${name}_study PROPERTIES
+    LABELS study TIMEOUT 3600 ENVIRONMENT "${PENETRATOR_TEST_ENVIRONMENT}")
+endforeach()
+add_gtest(test_energy_audit_plastic SOURCES test_energy_audit_plastic.cc DEPENDS solver solver_test_main LABELS unit)
+add_gtest(test_state_transfer SOURCES test_state_transfer.cc DEPENDS solver solver_test_main LABELS unit)
