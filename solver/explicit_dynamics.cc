@@ -555,9 +555,19 @@ namespace penetrator::solver
 
             const double density = rho0 * reference_volume[point] / volume;
             const double wave_speed = std::sqrt(p_wave_modulus / density);
-            // Q1 with lumped mass is stable up to dt = 1 / (c |J^{-1}|_F): h / c in 1D, h / (c sqrt(dim)) on
-            // squares.
-            const double length = 1.0 / std::sqrt(inverse_norm_squared);
+            // The stable step of Q1 with lumped mass is estimated from the
+            // squared size of the strain-displacement operator at the point:
+            // |J^{-1}|_F^2 (the in-plane gradients) plus, in axisymmetry, the
+            // hoop row (N_v / r)^2 of every vertex whose u_r is free. Without
+            // the hoop row the estimate exceeds the true limit by up to 1.45x
+            // in elongated cells at a free inner face near the axis; vertices
+            // on the axis (r ~ 0, u_r = 0) carry no hoop strain.
+            double operator_norm_squared = inverse_norm_squared;
+            if (axisymmetric)
+              for (unsigned int v = 0; v < n_vertices; ++v)
+                if (x[v][0] > 1e-6 * radius)
+                  operator_norm_squared += std::pow(tables.value[q][v] / radius, 2);
+            const double length = 1.0 / std::sqrt(operator_norm_squared);
             double viscous_pressure = 0.0, viscous_speed = 0.0;
             if (time_step > 0.0 && volumetric_increment < 0.0)
               {

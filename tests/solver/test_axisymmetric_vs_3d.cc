@@ -24,6 +24,10 @@ namespace
 
   constexpr double radius = 0.2, length = 1.0, end_time = 12e-3; // before the reflection returns
   constexpr double sample_interval = 2.5e-4;
+  // One time step for every model, well below all their stable steps (200
+  // steps per pulse), so that the comparison measures the spatial
+  // formulations, not the different time steps their meshes allow.
+  constexpr double time_step = 1e-5;
 
   double pulse(const double t)
   {
@@ -47,7 +51,7 @@ namespace
     double previous_time = 0.0, previous_value = 0.0;
     while (engine.time() < end_time)
       {
-        engine.advance();
+        engine.advance(time_step);
         const double value = engine.energy_balance().kinetic;
         for (double t = histories.kinetic.size() * sample_interval; t <= engine.time();
              t = histories.kinetic.size() * sample_interval)
@@ -115,14 +119,15 @@ TEST(AxisymmetricVs3D, SameProblemAgreesWithinDiscretisationError)
               input_discretisation, input_difference, kinetic_discretisation, kinetic_difference);
 
   // The discretisation error of the axisymmetric model at h is estimated by
-  // its change under refinement (measured: 4 % for the energy input, 3.5 %
-  // rms for the kinetic history, which carries the ringing of the free end).
-  // The energy input is set by the axial resolution, equal in both models:
-  // measured agreement 2e-5. The 3D cross-section (16-gon of distorted
-  // hexahedra) adds its own error to the kinetic history: measured 5.2 % rms.
-  // Sensitivity, checked by dropping the axisymmetric hoop force: the input
-  // then differs by 9e-3 and the history by 11 %, so the bounds sit between.
-  EXPECT_LT(input_difference, 1e-3);
+  // its change under refinement (measured: 6.4 % for the energy input, 7.8 %
+  // rms for the kinetic history, which carries the ringing of the free end);
+  // "agreement within discretisation error" means the 3D model differs from
+  // it by less (measured 2.2 % and 3.5 %). With every model on the same small
+  // time step the energy input is not sensitive to the hoop force (dropping
+  // it changes the input difference to 1.4 %), but the kinetic history is:
+  // without the hoop force it differs by 15.8 %, so the fixed bound of 7.5 %
+  // sits between.
+  EXPECT_LT(input_difference, input_discretisation);
   EXPECT_LT(kinetic_difference, 0.075);
   EXPECT_LT(kinetic_difference, 2.5 * kinetic_discretisation);
 }

@@ -1,8 +1,9 @@
 // Stable time step and bulk viscosity.
-// Oracles: the central-difference stability limit of Q1 with lumped mass on a
-// uniform mesh, dt = h / (c sqrt(dim)), and the jump condition of a plane
-// step wave, v = p / (rho c), which the bulk viscosity must keep while it
-// removes the overshoot (Gibbs ringing) behind the front.
+// Oracles: bounded free vibration at the full estimated step (the
+// central-difference scheme grows exponentially above its limit), the step
+// estimate's formula on uniform and compressed meshes, and the jump
+// condition of a plane step wave, v = p / (rho c), which the bulk viscosity
+// must keep while it removes the overshoot (Gibbs ringing) behind the front.
 
 #include "solver/explicit_dynamics.h"
 #include "tests/solver/solver_test_support.h"
@@ -67,8 +68,12 @@ namespace
   }
 } // namespace
 
-TEST(TimeStep, EqualsTheQ1StabilityLimitOnUniformMeshes)
+TEST(TimeStep, FollowsTheEstimateOnUniformMeshes)
 {
+  // dt = 0.8 / (c sqrt(|J^{-1}|_F^2 + sum over free-u_r vertices (N_v / r)^2)).
+  // In a cell on the axis the two outer vertices carry the hoop row, whose
+  // sum at a Gauss point (xi, eta) is ((1 - eta)^2 + eta^2) / h^2 = (2/3) / h^2
+  // whatever xi; cells off the axis give less. In 3D there is no hoop row.
   const double h = 0.05, c = support::p_wave_speed();
   ExplicitDynamicsParameters parameters = support::undamped_parameters();
   parameters.cfl_safety_factor = 0.8;
@@ -77,7 +82,7 @@ TEST(TimeStep, EqualsTheQ1StabilityLimitOnUniformMeshes)
   GridGenerator::subdivided_hyper_rectangle(square, {4U, 4U}, Point<2>(0.0, 0.0), Point<2>(4 * h, 4 * h),
                                             true);
   const ExplicitDynamics<2> axisymmetric(square, parameters, support::elastic_soil());
-  EXPECT_NEAR(axisymmetric.stable_time_step(), 0.8 * h / (c * std::sqrt(2.0)), 1e-12 * h / c);
+  EXPECT_NEAR(axisymmetric.stable_time_step(), 0.8 * h / (c * std::sqrt(2.0 + 2.0 / 3.0)), 1e-12 * h / c);
 
   Triangulation<3> cube;
   GridGenerator::subdivided_hyper_rectangle(cube, {2U, 2U, 2U}, Point<3>(), Point<3>(2 * h, 2 * h, 2 * h),
@@ -86,12 +91,47 @@ TEST(TimeStep, EqualsTheQ1StabilityLimitOnUniformMeshes)
   EXPECT_NEAR(solid.stable_time_step(), 0.8 * h / (c * std::sqrt(3.0)), 1e-12 * h / c);
 }
 
+TEST(TimeStep, FullEstimatedStepIsStableInElongatedCellsAtAFreeInnerFace)
+{
+  // The worst case for the hoop stiffness: cells three times taller than
+  // wide whose inner face, at r = 1e-6 m, is free (a guide-rod hole). At a
+  // safety factor of 1 the estimate without the hoop row exceeds the true
+  // limit here and the highest mode grows exponentially; with it, free
+  // vibration of small amplitude keeps its energy.
+  const double width = 0.01;
+  Triangulation<2> column;
+  GridGenerator::subdivided_hyper_rectangle(column, {4U, 4U}, Point<2>(1e-6, 0.0),
+                                            Point<2>(4 * width, 12 * width), true);
+  ExplicitDynamicsParameters parameters = support::undamped_parameters();
+  parameters.cfl_safety_factor = 1.0;
+  parameters.fixed_boundary_ids = {support::boundary::bottom};
+  ExplicitDynamics<2> engine(column, parameters, support::elastic_soil());
+  // A rough initial velocity excites the highest modes, where instability
+  // starts; small, so that the motion stays linear.
+  engine.set_velocity([](const Point<2> &x) {
+    return Tensor<1, 2>({1e-3 * std::sin(1e3 * x[0] + 7e2 * x[1]), 1e-3 * std::cos(9e2 * x[0] - 5e2 * x[1])});
+  });
+  const auto energy = [&engine] {
+    return engine.energy_balance().kinetic + engine.energy_balance().elastic_energy_change;
+  };
+  // Past the start-up step, whose kinetic estimate is not yet centred.
+  for (unsigned int step = 0; step < 10; ++step)
+    engine.advance();
+  const double initial = energy();
+  for (unsigned int step = 0; step < 3000; ++step)
+    engine.advance();
+  // Measured drift 5e-6; without the hoop row the mesh inverts within the
+  // 3000 steps (the engine throws).
+  EXPECT_NEAR(energy() / initial, 1.0, 1e-4);
+}
+
 TEST(TimeStep, ShrinksAsTheMeshIsCompressed)
 {
   // A laterally confined column squeezed slowly (60 wave transits) to 10 %
   // strain: the cells are uniformly h x h (1 - strain), the density
-  // rho / (1 - strain), so dt = 0.8 / (c' |J^{-1}|_F) with
-  // c' = sqrt(M (1 - strain) / rho) (hypoelastic: the modulus stays M).
+  // rho / (1 - strain), so dt = 0.8 / (c' sqrt(|J^{-1}|_F^2 + (2/3) / h^2))
+  // with c' = sqrt(M (1 - strain) / rho) (hypoelastic: the modulus stays M)
+  // and (2/3) / h^2 the hoop row of the outer vertices (radius unchanged).
   constexpr double h = 0.01, height = 0.2, strain = 0.1, duration = 0.1;
   Triangulation<2> column;
   GridGenerator::subdivided_hyper_rectangle(column, {1U, 20U}, Point<2>(0.0, 0.0), Point<2>(h, height), true);
@@ -111,7 +151,8 @@ TEST(TimeStep, ShrinksAsTheMeshIsCompressed)
   const double compressed = 1.0 - strain;
   EXPECT_NEAR(-engine.displacement_at(Point<2>(0.0, height))[1], strain * height, 1e-3 * strain * height);
   const double c = std::sqrt(support::p_wave_modulus() * compressed / support::density);
-  const double expected = 0.8 / (c * std::sqrt(1.0 / (h * h) + 1.0 / (h * h * compressed * compressed)));
+  const double expected =
+      0.8 / (c * std::sqrt(1.0 / (h * h) + 1.0 / (h * h * compressed * compressed) + 2.0 / 3.0 / (h * h)));
   std::printf("dt %.4e -> %.4e s, expected %.4e s\n", initial, engine.stable_time_step(), expected);
   // Shorter cells and a slower wave nearly cancel here (net -0.3 %), but each
   // alone moves dt by 5-6 %: a step from the undeformed cells (with the new
