@@ -36,33 +36,57 @@ namespace
   }
 } // namespace
 
+namespace
+{
+  void run(const int argc, char **argv)
+  {
+    dealii::ParameterHandler prm;
+    SoilDomain::declare_parameters(prm);
+    SoilMeshParameters::declare_parameters(prm);
+    if (argc > 1)
+      prm.parse_input(argv[1], "", true);
+    SoilDomain domain;
+    domain.parse_parameters(prm);
+    SoilMeshParameters sizes;
+    sizes.parse_parameters(prm);
+    const PenetratorShape shape(0.0175, 2.0, 0.325);
+
+    double seconds = 0.0;
+    const auto axisymmetric =
+        timed([&] { return mesh_axisymmetric_soil(domain, sizes, shape.nose.shell_radius()); }, seconds);
+    report("axisymmetric soil", axisymmetric, seconds);
+    const auto quarter_cylinder =
+        timed([&] { return mesh_quarter_cylinder_soil(domain, sizes, shape.nose.shell_radius()); }, seconds);
+    report("quarter-cylinder soil", quarter_cylinder, seconds);
+
+    const auto meridian =
+        timed([&] { return mesh_penetrator_meridian(shape, sizes.penetrator_surface_size); }, seconds);
+    std::cout << "penetrator meridian: " << meridian.elements.size() << " segments; gmsh " << seconds
+              << " s\n";
+    const auto surface =
+        timed([&] { return mesh_penetrator_surface(shape, sizes.penetrator_surface_size); }, seconds);
+    std::cout << "penetrator surface: " << surface.elements.size() << " triangles; gmsh " << seconds
+              << " s\n";
+  }
+} // namespace
+
 int main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  dealii::ParameterHandler prm;
-  SoilDomain::declare_parameters(prm);
-  SoilMeshParameters::declare_parameters(prm);
-  if (argc > 1)
-    prm.parse_input(argv[1], "", true);
-  SoilDomain domain;
-  domain.parse_parameters(prm);
-  SoilMeshParameters sizes;
-  sizes.parse_parameters(prm);
-  const PenetratorShape shape(0.0175, 2.0, 0.325);
-
-  double seconds = 0.0;
-  const auto axisymmetric =
-      timed([&] { return mesh_axisymmetric_soil(domain, sizes, shape.nose.shell_radius()); }, seconds);
-  report("axisymmetric soil", axisymmetric, seconds);
-  const auto quarter_cylinder =
-      timed([&] { return mesh_quarter_cylinder_soil(domain, sizes, shape.nose.shell_radius()); }, seconds);
-  report("quarter-cylinder soil", quarter_cylinder, seconds);
-
-  const auto meridian =
-      timed([&] { return mesh_penetrator_meridian(shape, sizes.penetrator_surface_size); }, seconds);
-  std::cout << "penetrator meridian: " << meridian.elements.size() << " segments; gmsh " << seconds << " s\n";
-  const auto surface =
-      timed([&] { return mesh_penetrator_surface(shape, sizes.penetrator_surface_size); }, seconds);
-  std::cout << "penetrator surface: " << surface.elements.size() << " triangles; gmsh " << seconds << " s\n";
+  try
+    {
+      run(argc, argv);
+    }
+  catch (const dealii::ExceptionBase &error)
+    {
+      std::cerr << "soil_mesh_report: error:";
+      error.print_info(std::cerr);
+      return 1;
+    }
+  catch (const std::exception &error)
+    {
+      std::cerr << "soil_mesh_report: error: " << error.what() << std::endl;
+      return 1;
+    }
   return 0;
 }
