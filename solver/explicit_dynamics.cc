@@ -148,6 +148,7 @@ namespace penetrator::solver
     Implementation(const Triangulation<dim, dim> &triangulation, const ExplicitDynamicsParameters &parameters,
                    const materials::MohrCoulombParameters &soil);
 
+    void check_mesh() const;
     void setup_cells();
     void setup_nodes();
     void setup_boundaries();
@@ -256,6 +257,7 @@ namespace penetrator::solver
       vector->assign(n_owned_dofs, 0.0);
     constrained.assign(n_owned_dofs, 0);
 
+    check_mesh();
     setup_cells();
     setup_nodes();
     setup_boundaries();
@@ -263,6 +265,49 @@ namespace penetrator::solver
     assemble_external_forces();
     compute_accelerations_and_energies(0.0, false);
     take_stored_energy_as_reference();
+  }
+
+  // Refuses, on every rank alike, a mesh the boundary conditions or the
+  // axisymmetric formulation cannot apply to: a misspelt boundary id would
+  // otherwise leave a boundary silently free, and a vertex at r < 0 would
+  // give negative 2 pi r volumes and masses.
+  template <int dim>
+  void ExplicitDynamics<dim>::Implementation::check_mesh() const
+  {
+    const std::vector<types::boundary_id> mesh_ids = triangulation.get_boundary_ids();
+    const auto check_ids = [&](const std::vector<types::boundary_id> &ids, const std::string &entry) {
+      for (const types::boundary_id id : ids)
+        if (std::find(mesh_ids.begin(), mesh_ids.end(), id) == mesh_ids.end())
+          {
+            std::string present;
+            for (const types::boundary_id mesh_id : mesh_ids)
+              present += (present.empty() ? "" : ", ") + std::to_string(mesh_id);
+            throw std::invalid_argument("Boundary conditions/" + entry + ": boundary id " +
+                                        std::to_string(id) +
+                                        " does not occur in the mesh (its boundary ids are " + present + ")");
+          }
+    };
+    check_ids(parameters.fixed_boundary_ids, "Fixed boundary ids");
+    check_ids(parameters.roller_boundary_ids, "Roller boundary ids");
+    check_ids(parameters.absorbing_boundary_ids, "Absorbing boundary ids");
+
+    if (axisymmetric)
+      {
+        double smallest_radius = std::numeric_limits<double>::infinity(), extent = 0.0;
+        for (const auto &cell : triangulation.active_cell_iterators())
+          if (cell->is_locally_owned())
+            for (const unsigned int v : cell->vertex_indices())
+              {
+                smallest_radius = std::min(smallest_radius, cell->vertex(v)[0]);
+                extent = std::max(extent, cell->vertex(v).norm());
+              }
+        smallest_radius = Utilities::MPI::min(smallest_radius, communicator);
+        extent = Utilities::MPI::max(extent, communicator);
+        if (smallest_radius < -1e-10 * extent)
+          throw std::invalid_argument(
+              "the axisymmetric (r, z) mesh has a vertex at r = " + std::to_string(smallest_radius) +
+              " m; the half-plane needs r >= 0 with the axis at r = 0");
+      }
   }
 
   template <int dim>
