@@ -1,6 +1,7 @@
 #include "solver/explicit_dynamics.h"
 
 #include "materials/mohr_coulomb.h"
+#include "materials/objective_rotation.h"
 #include "solver/atomic_file.h"
 
 #include <algorithm>
@@ -580,20 +581,15 @@ namespace penetrator::solver
             materials::MaterialPointState &state = states[point];
             if (update_material)
               {
-                // The material wants grad(du) on the midpoint configuration x - du/2:
-                // H_mid = H_new (I - H_new / 2)^{-1}, exact for the bilinear map.
-                double shift[dim][dim], shift_inverse[dim][dim];
+                // The material wants grad(du) on the midpoint configuration
+                // x - du/2; the forces use the end configuration.
+                Tensor<2, 3> end_increment;
                 for (unsigned int i = 0; i < dim; ++i)
                   for (unsigned int j = 0; j < dim; ++j)
-                    shift[i][j] = (i == j ? 1.0 : 0.0) - 0.5 * increment[i][j];
-                invert<dim>(shift, shift_inverse);
-                Tensor<2, 3> midpoint_increment;
-                for (unsigned int i = 0; i < dim; ++i)
-                  for (unsigned int j = 0; j < dim; ++j)
-                    for (unsigned int k = 0; k < dim; ++k)
-                      midpoint_increment[i][j] += increment[i][k] * shift_inverse[k][j];
+                    end_increment[i][j] = increment[i][j];
                 if (axisymmetric)
-                  midpoint_increment[2][2] = du_at_point[0] / (radius - 0.5 * du_at_point[0]);
+                  end_increment[2][2] = hoop_increment;
+                const Tensor<2, 3> midpoint_increment = materials::midpoint_gradient_from_end(end_increment);
                 plastic += material.update(midpoint_increment, state).plastic_dissipation * volume;
               }
             const SymmetricTensor<2, 3> &stress = state.stress;
