@@ -35,8 +35,10 @@ namespace penetrator::solver
     using dealii::Patterns::List;
     prm.enter_subsection("Time stepping");
     prm.declare_entry("CFL safety factor", "0.8", Double(0.0, 1.0),
-                      "Time step as a fraction of the central-difference stability limit "
-                      "(smallest current element size over the P-wave speed); dimensionless, in (0, 1].");
+                      "Time step as a fraction of the central-difference stability limit, estimated at "
+                      "every quadrature point of the current mesh from the P-wave speed and the size of the "
+                      "strain-displacement operator (the in-plane gradients and, in axisymmetry, the hoop "
+                      "term N/r); dimensionless, in (0, 1].");
     prm.declare_entry("Linear bulk viscosity", "0.06", Double(0.0),
                       "Coefficient of the bulk viscosity pressure linear in the volumetric strain rate; "
                       "dimensionless, >= 0 (0 switches it off).");
@@ -84,7 +86,7 @@ namespace penetrator::solver
     if (!(density > 0.0))
       throw_out_of_range("Soil/Density", density, " kg/m^3", "(0, inf)");
     if (!(gravity >= 0.0))
-      throw_out_of_range("Gravity", gravity, " m/s^2", "[0, inf)");
+      throw_out_of_range("Environment/Gravity", gravity, " m/s^2", "[0, inf)");
 
     for (const auto *list : {&fixed_boundary_ids, &roller_boundary_ids})
       for (const auto id : *list)

@@ -55,7 +55,8 @@ TEST(EnergyConservation, ElasticFreeVibrationKeepsTotalEnergy)
   // The exchange must really happen, else conservation would be trivial.
   EXPECT_GT(largest_stored, 0.5);
   // For a linear elastic body, central differences with the trapezoidal work
-  // and the kinetic energy 1/2 v^{n-1/2} M v^{n+1/2} conserve energy exactly;
+  // and the kinetic energy 1/2 v^{n+1/2} M v^{n+3/2} (the product of successive
+  // half-step velocities, as the engine reports it) conserve energy exactly;
   // what remains is the hypoelastic (Jaumann, updated Lagrangian) update's
   // departure from hyperelasticity, O(strain) = 1e-4 (measured 4e-5). A
   // missing hoop force, a wrong mass or a wrong work term gives errors of
