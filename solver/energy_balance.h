@@ -27,6 +27,15 @@ namespace penetrator::solver
     /// Work of prescribed tractions, of supports of the initial stress on absorbing boundaries,
     /// and of nodal forces handed in from outside (contact).
     double external_work = 0.0;
+    /**
+     * Kinetic energy that central differences themselves add when the step
+     * changes: sum over steps of 1/2 m h_n (dt_{n-1} - h_n) |a^n|^2 with
+     * h_n = (dt_{n-1} + dt_n) / 2, the velocity step. Zero at a constant
+     * step; at the start (dt_{-1} = 0) it is the half step's -1/8 m (dt a^0)^2
+     * of a state out of equilibrium. With it the audit closes exactly
+     * whatever the sequence of steps.
+     */
+    double step_change_energy = 0.0;
 
     /**
      * Internal work neither stored elastically nor dissipated plastically: the
@@ -39,7 +48,8 @@ namespace penetrator::solver
 
     double residual() const
     {
-      return kinetic + internal_work + absorbed - initial_kinetic - gravity_work - external_work;
+      return kinetic + internal_work + absorbed - initial_kinetic - gravity_work - external_work -
+             step_change_energy;
     }
   };
 } // namespace penetrator::solver

@@ -198,6 +198,7 @@ namespace penetrator::solver
     double local_plastic_work = 0.0;
     /// Dashpot work of the last velocity update on this rank, not yet summed.
     double pending_absorbed_energy = 0.0;
+    double pending_step_change_energy = 0.0;
     std::vector<Tensor<1, dim>> absorbing_velocity;
 
     /// Per owned node: its dofs (local indices).
@@ -704,9 +705,9 @@ namespace penetrator::solver
         reaction += force;
       }
 
-    // internal, external, gravity, absorbed, kinetic, elastic, plastic, drive reaction:
-    // one reduction per step for all of them.
-    std::array<double, 8> sums = {};
+    // internal, external, gravity, absorbed, kinetic, elastic, plastic, drive
+    // reaction, step change: one reduction per step for all of them.
+    std::array<double, 9> sums = {};
     for (unsigned int i = 0; i < n_owned_dofs; ++i)
       {
         const double v = velocity.local_element(i);
@@ -734,7 +735,9 @@ namespace penetrator::solver
     sums[5] = local_elastic_energy;
     sums[6] = local_plastic_work;
     sums[7] = reaction;
-    std::array<double, 8> totals;
+    sums[8] = pending_step_change_energy;
+    pending_step_change_energy = 0.0;
+    std::array<double, 9> totals;
     MPI_Allreduce(sums.data(), totals.data(), sums.size(), MPI_DOUBLE, MPI_SUM, communicator);
     energy.internal_work += totals[0];
     energy.external_work += totals[1];
@@ -744,6 +747,7 @@ namespace penetrator::solver
     energy.elastic_energy_change = totals[5] - initial_elastic_energy;
     energy.plastic_dissipation += totals[6];
     drive_reaction = totals[7];
+    energy.step_change_energy += totals[8];
   }
 
   template <int dim>
@@ -946,6 +950,21 @@ namespace penetrator::solver
         throw std::invalid_argument(message.str());
       }
     const double velocity_step = 0.5 * (m.previous_time_step + time_step);
+    // The kinetic estimate 1/2 v^{n+1/2} M (v^{n+1/2} + dt_n a^{n+1})
+    // telescopes with the trapezoidal work only at a constant step; what a
+    // change of step adds is exact and known, so it is booked (EnergyBalance::
+    // step_change_energy). Driven nodes follow their prescribed velocity.
+    {
+      const double factor = 0.5 * velocity_step * (m.previous_time_step - velocity_step);
+      double step_change = 0.0;
+      for (unsigned int i = 0; i < m.n_owned_dofs; ++i)
+        if (!m.constrained[i])
+          step_change += factor * m.mass[i] * m.acceleration[i] * m.acceleration[i];
+      for (const unsigned int i : m.driven_dofs)
+        if (!m.constrained[i])
+          step_change -= factor * m.mass[i] * m.acceleration[i] * m.acceleration[i];
+      m.pending_step_change_energy += step_change;
+    }
     m.update_absorbing_velocities(velocity_step);
     for (unsigned int i = 0; i < m.n_owned_dofs; ++i)
       {
@@ -1123,11 +1142,12 @@ namespace penetrator::solver
     if (m.pvd_records.size() == 1)
       m.energy_table
           << "frame,time_s,kinetic_J,internal_work_J,elastic_energy_change_J,plastic_dissipation_J,"
-             "viscous_dissipation_J,absorbed_J,gravity_work_J,external_work_J,residual_J\n";
+             "viscous_dissipation_J,absorbed_J,gravity_work_J,external_work_J,step_change_energy_J,residual_"
+             "J\n";
     m.energy_table << frame << ',' << m.current_time << ',' << e.kinetic << ',' << e.internal_work << ','
                    << e.elastic_energy_change << ',' << e.plastic_dissipation << ','
                    << e.viscous_dissipation() << ',' << e.absorbed << ',' << e.gravity_work << ','
-                   << e.external_work << ',' << e.residual() << '\n';
+                   << e.external_work << ',' << e.step_change_energy << ',' << e.residual() << '\n';
     if (Utilities::MPI::this_mpi_process(m.communicator) == 0)
       {
         write_file_atomically(directory + "/" + basename + ".pvd",

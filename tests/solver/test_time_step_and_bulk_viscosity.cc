@@ -190,7 +190,8 @@ TEST(BulkViscosity, DampsTheOvershootAndKeepsTheJumpCondition)
   // must dissipate well above that (measured 1.3e-2).
   EXPECT_LT(std::abs(plain.viscous_share), 5e-3);
   EXPECT_GT(damped.viscous_share, 5.0 * std::abs(plain.viscous_share));
-  // The trapezoidal work of a rate-dependent force is first-order exact only:
-  // measured residual 8e-4 of the input.
-  EXPECT_LT(damped.residual, 3e-3);
+  // With the step-change energy of the sudden start booked, the audit closes
+  // to round-off even with the rate-dependent viscous force (measured 6e-18;
+  // without that booking it was 8e-4).
+  EXPECT_LT(damped.residual, 1e-10);
 }
