@@ -316,6 +316,7 @@ namespace penetrator::solver
   void ExplicitDynamics<dim>::Implementation::setup_cells()
   {
     std::vector<types::global_dof_index> dofs(dofs_per_cell);
+    bool invalid_cell_found = false;
     DistributedVector lumped_mass(partitioner);
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
@@ -344,8 +345,8 @@ namespace penetrator::solver
                       jacobian[i][j] += x[v][i] * tables.gradient[q][v][j];
                   }
               const double det = invert<dim>(jacobian, inverse);
-              AssertThrow(det > 0.0,
-                          ExcMessage("The mesh has a cell with non-positive Jacobian determinant"));
+              if (!(det > 0.0))
+                invalid_cell_found = true;
               const double volume =
                   det * tables.weight * (axisymmetric ? 2.0 * numbers::PI * position[0] : 1.0);
               reference_volume.push_back(volume);
@@ -359,6 +360,11 @@ namespace penetrator::solver
                       parameters.density * tables.value[q][v] * volume;
             }
         }
+    // Thrown on every rank alike, so that no rank is left waiting in a
+    // collective call.
+    if (Utilities::MPI::max(invalid_cell_found ? 1 : 0, communicator) > 0)
+      throw std::invalid_argument("the mesh has a cell with non-positive Jacobian determinant (inverted or "
+                                  "degenerate; check the vertex order)");
     states.resize(reference_volume.size());
     current_volume = reference_volume;
     lumped_mass.compress(VectorOperation::add);
@@ -516,6 +522,7 @@ namespace penetrator::solver
     const double rho0 = parameters.density;
     const double c_linear = parameters.linear_bulk_viscosity;
     const double c_quadratic = parameters.quadratic_bulk_viscosity;
+    bool element_inverted = false;
     double smallest_step = std::numeric_limits<double>::max();
     double elastic = 0.0, plastic = 0.0;
 
@@ -565,8 +572,13 @@ namespace penetrator::solver
             const double radius = axisymmetric ? position[0] : 1.0;
             const double volume = det * tables.weight * (axisymmetric ? 2.0 * numbers::PI * radius : 1.0);
             current_volume[point] = volume;
-            AssertThrow(det > 0.0, ExcMessage("An element turned inside out (non-positive Jacobian) at t = " +
-                                              std::to_string(current_time) + " s"));
+            // Every rank must learn of it, so it travels with the time-step
+            // reduction below instead of being thrown here on one rank.
+            if (!(det > 0.0))
+              {
+                element_inverted = true;
+                continue;
+              }
 
             // grad(du) on the new configuration
             double increment[dim][dim] = {};
@@ -645,7 +657,13 @@ namespace penetrator::solver
             internal_force.local_element(dofs[v * dim + d]) += force[v][d];
       }
     internal_force.compress(VectorOperation::add);
-    stable_step = parameters.cfl_safety_factor * Utilities::MPI::min(smallest_step, communicator);
+    // A negative step marks an inverted element on some rank.
+    const double global_step = Utilities::MPI::min(element_inverted ? -1.0 : smallest_step, communicator);
+    if (global_step < 0.0)
+      throw std::runtime_error(
+          "an element turned inside out (non-positive Jacobian) at t = " + std::to_string(current_time) +
+          " s: the deformation is too large for this mesh, or the time step too large");
+    stable_step = parameters.cfl_safety_factor * global_step;
     local_elastic_energy = elastic;
     local_plastic_work = plastic;
   }

@@ -28,3 +28,4 @@ add_gtest(test_state_transfer SOURCES test_state_transfer.cc DEPENDS solver solv
 add_gtest(test_mesh_checks SOURCES test_mesh_checks.cc DEPENDS solver solver_test_main LABELS unit)
 add_gtest(test_atomic_file SOURCES test_atomic_file.cc DEPENDS solver GTest::gtest_main LABELS unit)
 add_gtest(test_energy_audit_variable_step SOURCES test_energy_audit_variable_step.cc DEPENDS solver solver_test_main LABELS unit)
+add_gtest(test_inverted_element_mpi SOURCES test_inverted_element_mpi.cc DEPENDS solver solver_test_main LABELS unit MPI_RANKS 2 TIMEOUT 60)
