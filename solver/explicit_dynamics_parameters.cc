@@ -1,9 +1,10 @@
 #include "solver/explicit_dynamics_parameters.h"
 
+#include "geometry/parameter_check.h"
+
 #include <algorithm>
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/utilities.h>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -17,14 +18,6 @@ namespace penetrator::solver
       for (const int id : dealii::Utilities::string_to_int(dealii::Utilities::split_string_list(text)))
         ids.push_back(static_cast<dealii::types::boundary_id>(id));
       return ids;
-    }
-
-    [[noreturn]] void throw_out_of_range(const char *entry, const double value, const char *unit,
-                                         const char *range)
-    {
-      std::ostringstream message;
-      message << entry << " = " << value << unit << " is outside the allowed range " << range << unit;
-      throw std::invalid_argument(message.str());
     }
   } // namespace
 
@@ -77,16 +70,14 @@ namespace penetrator::solver
 
   void ExplicitDynamicsParameters::validate() const
   {
-    if (!(cfl_safety_factor > 0.0 && cfl_safety_factor <= 1.0))
-      throw_out_of_range("Time stepping/CFL safety factor", cfl_safety_factor, "", "(0, 1]");
-    if (!(linear_bulk_viscosity >= 0.0))
-      throw_out_of_range("Time stepping/Linear bulk viscosity", linear_bulk_viscosity, "", "[0, inf)");
-    if (!(quadratic_bulk_viscosity >= 0.0))
-      throw_out_of_range("Time stepping/Quadratic bulk viscosity", quadratic_bulk_viscosity, "", "[0, inf)");
-    if (!(density > 0.0))
-      throw_out_of_range("Soil/Density", density, " kg/m^3", "(0, inf)");
-    if (!(gravity >= 0.0))
-      throw_out_of_range("Environment/Gravity", gravity, " m/s^2", "[0, inf)");
+    geometry::require_in_range(cfl_safety_factor > 0.0 && cfl_safety_factor <= 1.0,
+                               "Time stepping/CFL safety factor", cfl_safety_factor, "", "(0, 1]");
+    geometry::require_in_range(linear_bulk_viscosity >= 0.0, "Time stepping/Linear bulk viscosity",
+                               linear_bulk_viscosity, "", "[0, inf)");
+    geometry::require_in_range(quadratic_bulk_viscosity >= 0.0, "Time stepping/Quadratic bulk viscosity",
+                               quadratic_bulk_viscosity, "", "[0, inf)");
+    geometry::require_in_range(density > 0.0, "Soil/Density", density, "kg/m^3", "(0, inf) kg/m^3");
+    geometry::require_in_range(gravity >= 0.0, "Environment/Gravity", gravity, "m/s^2", "[0, inf) m/s^2");
 
     for (const auto *list : {&fixed_boundary_ids, &roller_boundary_ids})
       for (const auto id : *list)
