@@ -1,8 +1,10 @@
 add_project_library(solver
   SOURCES
     atomic_file.cc
+    contact_parameters.cc
     explicit_dynamics.cc
     explicit_dynamics_parameters.cc
+    penetrator_contact.cc
   DEPENDS
     geometry
     materials)

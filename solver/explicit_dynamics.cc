@@ -915,6 +915,17 @@ namespace penetrator::solver
   }
 
   template <int dim>
+  std::vector<double> ExplicitDynamics<dim>::owned_node_masses() const
+  {
+    // Row-sum lumping gives every component of a node the same mass.
+    std::vector<double> masses;
+    masses.reserve(impl->node_dofs.size());
+    for (const auto &dofs : impl->node_dofs)
+      masses.push_back(impl->mass[dofs[0]]);
+    return masses;
+  }
+
+  template <int dim>
   void ExplicitDynamics<dim>::prescribe_velocity(const std::function<bool(const Point<dim> &)> &select,
                                                  const unsigned int component,
                                                  const std::function<double(double)> &velocity)

@@ -88,6 +88,9 @@ namespace penetrator::solver
         const std::function<materials::MaterialPointState(const dealii::Point<dim> &position)> &state_at);
     void add_boundary_traction(dealii::types::boundary_id boundary_id, const TractionFunction &traction);
     void set_nodal_force_callback(const NodalForceCallback &callback);
+    /// Lumped mass (kg; axisymmetric: of the whole ring) of each locally owned node, in the order of the
+    /// NodalForceCallback's vectors.
+    std::vector<double> owned_node_masses() const;
     /**
      * Drives component `component` of the nodes whose reference position
      * satisfies `select` with the velocity `velocity(t)` (m/s), e.g. a rigid

@@ -1,0 +1,61 @@
+#include "solver/contact_parameters.h"
+
+#include "geometry/parameter_check.h"
+
+#include <deal.II/base/parameter_handler.h>
+#include <sstream>
+
+namespace penetrator::solver
+{
+  void ContactParameters::declare_parameters(dealii::ParameterHandler &prm)
+  {
+    using dealii::Patterns::Double;
+    prm.enter_subsection("Contact");
+    prm.declare_entry("Penalty factor", "0.5", Double(0.0),
+                      "alpha in the normal penalty stiffness k_n = alpha m omega^2 of a soil node of lumped "
+                      "mass m, omega = 2 / (stable time step / CFL safety factor) the soil's highest "
+                      "frequency estimate; dimensionless, in (0, 1 / f^2 - 1] with f = Time stepping/CFL "
+                      "safety factor (0.5625 at f = 0.8), beyond which the contact makes the time step "
+                      "unstable. Larger is stiffer: the static penetration is about (strain) x (cell "
+                      "size) / (4 alpha).");
+    prm.declare_entry("Tangential penalty ratio", "0.5", Double(0.0),
+                      "Stiffness of the tangential stick spring as a fraction of the normal penalty "
+                      "stiffness; dimensionless, in (0, 1]. The spring lets a node creep by at most "
+                      "tan(delta) times its normal penetration / ratio before it slips.");
+    prm.declare_entry("Initial penetration tolerance", "1e-5", Double(0.0),
+                      "Deepest a soil node may lie inside the penetrator at the start of a run; deeper "
+                      "starts are refused. In m, >= 0.");
+    prm.leave_subsection();
+  }
+
+  void ContactParameters::parse_parameters(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("Contact");
+    penalty_factor = prm.get_double("Penalty factor");
+    tangential_penalty_ratio = prm.get_double("Tangential penalty ratio");
+    initial_penetration_tolerance = prm.get_double("Initial penetration tolerance");
+    prm.leave_subsection();
+    check();
+  }
+
+  void ContactParameters::check() const
+  {
+    geometry::require_in_range(penalty_factor > 0.0, "Contact/Penalty factor", penalty_factor, "",
+                               "(0, 1 / f^2 - 1], f = Time stepping/CFL safety factor");
+    geometry::require_in_range(tangential_penalty_ratio > 0.0 && tangential_penalty_ratio <= 1.0,
+                               "Contact/Tangential penalty ratio", tangential_penalty_ratio, "", "(0, 1]");
+    geometry::require_in_range(initial_penetration_tolerance >= 0.0, "Contact/Initial penetration tolerance",
+                               initial_penetration_tolerance, "m", "[0, inf) m");
+  }
+
+  void ContactParameters::check_stability(const double cfl_safety_factor) const
+  {
+    const double largest = 1.0 / (cfl_safety_factor * cfl_safety_factor) - 1.0;
+    std::ostringstream range;
+    range << "(0, " << largest
+          << "] (1 / f^2 - 1 for Time stepping/CFL safety factor f = " << cfl_safety_factor
+          << "; a larger penalty makes the time step unstable)";
+    geometry::require_in_range(penalty_factor > 0.0 && penalty_factor <= largest, "Contact/Penalty factor",
+                               penalty_factor, "", range.str());
+  }
+} // namespace penetrator::solver

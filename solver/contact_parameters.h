@@ -1,0 +1,50 @@
+#pragma once
+
+namespace dealii
+{
+  class ParameterHandler;
+}
+
+namespace penetrator::solver
+{
+  /**
+   * Settings of the penalty contact between the soil nodes and the rigid
+   * obstacle (penetrator and guide rod), subsection "Contact". The friction
+   * coefficient is not here: it is tan(Soil/Interface friction angle).
+   *
+   * Penalty rule: node i in contact gets the normal stiffness
+   *   k_n,i = alpha m_i omega^2,  omega = 2 / (dt_stable / f),
+   * with m_i its lumped mass, f the CFL safety factor and dt_stable the
+   * engine's stable step (which includes f), so omega is the engine's
+   * estimate of the highest eigenfrequency of the soil. The contact springs
+   * raise that frequency by at most a factor sqrt(1 + alpha); central
+   * differences at dt_stable = f 2 / omega then stay stable if and only if
+   * alpha <= 1 / f^2 - 1. The tangential stick stiffness is
+   * k_t,i = ratio k_n,i with ratio <= 1, so it never sets the limit.
+   */
+  struct ContactParameters
+  {
+    /// alpha above, dimensionless, in (0, 1 / f^2 - 1].
+    double penalty_factor = 0.5;
+    /// k_t / k_n, dimensionless, in (0, 1].
+    double tangential_penalty_ratio = 0.5;
+    /**
+     * A start with soil nodes deeper than this inside the penetrator is
+     * refused (m, >= 0): they would be thrown out by the penalty at once.
+     */
+    double initial_penetration_tolerance = 1e-5;
+
+    static void declare_parameters(dealii::ParameterHandler &prm);
+    /// Reads subsection "Contact" and check()s it.
+    void parse_parameters(dealii::ParameterHandler &prm);
+
+    /// Throws std::invalid_argument naming the parameter-file entry of the first value out of its range.
+    void check() const;
+    /**
+     * The stability bound alpha <= 1 / f^2 - 1 for the engine's CFL safety
+     * factor f ("Time stepping/CFL safety factor"): throws
+     * std::invalid_argument naming "Contact/Penalty factor", its value and the range.
+     */
+    void check_stability(double cfl_safety_factor) const;
+  };
+} // namespace penetrator::solver

@@ -1,0 +1,435 @@
+#include "solver/penetrator_contact.h"
+
+#include "geometry/parameter_check.h"
+#include "geometry/rigid_surface.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <deal.II/base/mpi.h>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace penetrator::solver
+{
+  using dealii::Point;
+  using dealii::Tensor;
+
+  namespace
+  {
+    constexpr double radians_per_degree = 3.14159265358979323846 / 180.0;
+
+    enum class Obstacle : unsigned char
+    {
+      none,
+      guide_rod,
+      penetrator
+    };
+
+    /// Distance from the axis (the last coordinate) and the unit vector away from it.
+    template <int dim>
+    double radial_direction(const Point<dim> &x, Tensor<1, dim> &direction)
+    {
+      double r_squared = 0.0;
+      for (unsigned int d = 0; d + 1 < dim; ++d)
+        r_squared += x[d] * x[d];
+      const double r = std::sqrt(r_squared);
+      direction = Tensor<1, dim>();
+      if (r > 0.0)
+        for (unsigned int d = 0; d + 1 < dim; ++d)
+          direction[d] = x[d] / r;
+      else
+        direction[0] = 1.0;
+      return r;
+    }
+  } // namespace
+
+  template <int dim>
+  struct PenetratorContact<dim>::Implementation
+  {
+    Implementation(ExplicitDynamics<dim> &engine, MPI_Comm communicator,
+                   const geometry::RigidSurface<dim> &surface, double guide_rod_radius,
+                   const ContactParameters &parameters, double interface_friction_angle,
+                   double cfl_safety_factor, const RigidBody<dim> &body,
+                   const RigidBodyState<dim> &initial_state);
+
+    Tensor<1, dim> free_part(const Tensor<1, dim> &vector) const
+    {
+      Tensor<1, dim> result;
+      for (unsigned int d = 0; d < dim; ++d)
+        if (body.free_directions[d])
+          result[d] = vector[d];
+      return result;
+    }
+
+    double body_kinetic(const double time_step) const
+    {
+      return 0.5 * body.mass * (state.velocity * (state.velocity + time_step * state.acceleration));
+    }
+
+    /// Whether a point (soil frame, lateral offset removed) can lie inside the penetrator's bounding box.
+    bool near_penetrator(const Point<dim> &point) const
+    {
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          const double coordinate = d + 1 == dim ? point[d] - state.position[d] : point[d];
+          if (coordinate < box_lower[d] || coordinate > box_upper[d])
+            return false;
+        }
+      return true;
+    }
+
+    void update_penalty();
+    void advance_body(double time_step);
+    void throw_if_started_inside(unsigned int n_inside, double deepest) const;
+
+    ExplicitDynamics<dim> &engine;
+    MPI_Comm communicator;
+    const geometry::RigidSurface<dim> &surface;
+    double guide_rod_radius;
+    ContactParameters parameters;
+    double friction_coefficient;
+    double cfl_safety_factor;
+    RigidBody<dim> body;
+    RigidBodyState<dim> state;
+    double initial_tip_height;
+
+    double last_time;
+    bool checked_start = false;
+    /// Bounding box of the penetrator in its own frame.
+    Point<dim> box_lower, box_upper;
+
+    /// Per owned node, in the engine's callback order.
+    std::vector<double> masses, normal_stiffness;
+    std::vector<Tensor<1, dim>> tangential_force, previous_force;
+
+    Tensor<1, dim> force_on_body;
+    unsigned int n_active = 0;
+    /// This rank's share; summed in energies().
+    double local_friction = 0.0, local_stored = 0.0, local_work_on_soil = 0.0;
+    /// The body's terms, the same on every rank.
+    ContactEnergies body_energies;
+  };
+
+  template <int dim>
+  PenetratorContact<dim>::Implementation::Implementation(
+      ExplicitDynamics<dim> &engine, MPI_Comm communicator, const geometry::RigidSurface<dim> &surface,
+      const double guide_rod_radius, const ContactParameters &parameters,
+      const double interface_friction_angle, const double cfl_safety_factor, const RigidBody<dim> &body,
+      const RigidBodyState<dim> &initial_state)
+      : engine(engine)
+      , communicator(communicator)
+      , surface(surface)
+      , guide_rod_radius(guide_rod_radius)
+      , parameters(parameters)
+      , friction_coefficient(std::tan(interface_friction_angle))
+      , cfl_safety_factor(cfl_safety_factor)
+      , body(body)
+      , state(initial_state)
+      , initial_tip_height(initial_state.position[dim - 1])
+      , last_time(engine.time())
+  {
+    parameters.check();
+    geometry::require_in_range(cfl_safety_factor > 0.0 && cfl_safety_factor <= 1.0,
+                               "Time stepping/CFL safety factor", cfl_safety_factor, "", "(0, 1]");
+    parameters.check_stability(cfl_safety_factor);
+    geometry::require_in_range(interface_friction_angle >= 0.0 && interface_friction_angle < M_PI / 2.0,
+                               "Soil/Interface friction angle", interface_friction_angle / radians_per_degree,
+                               "deg", "[0, 90) deg");
+    geometry::require_in_range(guide_rod_radius >= 0.0, "Soil domain/Guide-rod radius", guide_rod_radius, "m",
+                               "[0, inf) m");
+    geometry::require_in_range(body.mass > 0.0, "Penetrator/Mass", body.mass, "kg", "(0, inf) kg");
+    geometry::require_in_range(body.gravity >= 0.0, "Environment/Gravity", body.gravity, "m/s^2",
+                               "[0, inf) m/s^2");
+    for (unsigned int d = 0; d < dim; ++d)
+      if (!body.free_directions[d] && (state.velocity[d] != 0.0 || state.acceleration[d] != 0.0))
+        throw std::invalid_argument("the rigid body's initial velocity and acceleration must vanish in its "
+                                    "held directions");
+
+    const auto &vertices = surface.mesh().vertices;
+    if (vertices.empty())
+      throw std::invalid_argument("the penetrator's surface mesh has no vertices");
+    box_lower = box_upper = vertices.front();
+    for (const Point<dim> &vertex : vertices)
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          box_lower[d] = std::min(box_lower[d], vertex[d]);
+          box_upper[d] = std::max(box_upper[d], vertex[d]);
+        }
+    // A node on the box's faces is inside by at most round-off; the margin
+    // keeps it in the exact query.
+    const double margin = 1e-9 * (box_upper - box_lower).norm();
+    for (unsigned int d = 0; d < dim; ++d)
+      {
+        box_lower[d] -= margin;
+        box_upper[d] += margin;
+      }
+
+    masses = engine.owned_node_masses();
+    tangential_force.assign(masses.size(), Tensor<1, dim>());
+    previous_force.assign(masses.size(), Tensor<1, dim>());
+    update_penalty();
+
+    body_energies.body_kinetic = body_energies.body_kinetic_input = body_kinetic(state.previous_time_step);
+  }
+
+  template <int dim>
+  void PenetratorContact<dim>::Implementation::update_penalty()
+  {
+    const double omega = 2.0 * cfl_safety_factor / engine.stable_time_step();
+    normal_stiffness.resize(masses.size());
+    for (unsigned int i = 0; i < masses.size(); ++i)
+      normal_stiffness[i] = parameters.penalty_factor * masses[i] * omega * omega;
+  }
+
+  template <int dim>
+  void PenetratorContact<dim>::Implementation::advance_body(const double time_step)
+  {
+    // The same variable-step central differences as the engine's nodes,
+    // including the kinetic energy a change of step creates.
+    const double velocity_step = 0.5 * (state.previous_time_step + time_step);
+    body_energies.body_step_change_energy += 0.5 * velocity_step *
+                                             (state.previous_time_step - velocity_step) * body.mass *
+                                             state.acceleration.norm_square();
+    state.velocity += velocity_step * state.acceleration;
+    state.position += time_step * state.velocity;
+  }
+
+  template <int dim>
+  void PenetratorContact<dim>::Implementation::throw_if_started_inside(const unsigned int n_inside,
+                                                                       const double deepest) const
+  {
+    if (n_inside == 0)
+      return;
+    std::ostringstream message;
+    message << "the penetrator starts inside the soil beyond the guide rod: " << n_inside
+            << " soil nodes lie up to " << deepest * 1e3
+            << " mm inside it (Impacts/Initial embedment = " << -initial_tip_height << " m)";
+    throw std::invalid_argument(message.str());
+  }
+
+  template <int dim>
+  PenetratorContact<dim>::PenetratorContact(ExplicitDynamics<dim> &engine, MPI_Comm communicator,
+                                            const geometry::RigidSurface<dim> &surface,
+                                            const double guide_rod_radius,
+                                            const ContactParameters &parameters,
+                                            const double interface_friction_angle,
+                                            const double cfl_safety_factor, const RigidBody<dim> &body,
+                                            const RigidBodyState<dim> &initial_state)
+      : impl(std::make_unique<Implementation>(engine, communicator, surface, guide_rod_radius, parameters,
+                                              interface_friction_angle, cfl_safety_factor, body,
+                                              initial_state))
+  {
+    engine.set_nodal_force_callback(
+        [this](const double time, const std::vector<Point<dim>> &positions,
+               const std::vector<Tensor<1, dim>> &velocities,
+               std::vector<Tensor<1, dim>> &forces) { apply(time, positions, velocities, forces); });
+  }
+
+  template <int dim>
+  PenetratorContact<dim>::~PenetratorContact()
+  {
+    impl->engine.set_nodal_force_callback({});
+  }
+
+  template <int dim>
+  void PenetratorContact<dim>::update_penalty()
+  {
+    impl->update_penalty();
+  }
+
+  template <int dim>
+  void PenetratorContact<dim>::set_body_velocity(const Tensor<1, dim> &velocity)
+  {
+    Implementation &m = *impl;
+    if (m.free_part(velocity) != velocity)
+      throw std::invalid_argument("the rigid body cannot move in a held direction");
+    const double before = m.body_kinetic(m.state.previous_time_step);
+    m.state.velocity = velocity;
+    const double after = m.body_kinetic(m.state.previous_time_step);
+    m.body_energies.body_kinetic_input += after - before;
+    m.body_energies.body_kinetic = after;
+  }
+
+  template <int dim>
+  double PenetratorContact<dim>::tip_height() const
+  {
+    return impl->state.position[dim - 1];
+  }
+
+  template <int dim>
+  double PenetratorContact<dim>::axial_velocity() const
+  {
+    return impl->state.velocity[dim - 1];
+  }
+
+  template <int dim>
+  const RigidBodyState<dim> &PenetratorContact<dim>::body_state() const
+  {
+    return impl->state;
+  }
+
+  template <int dim>
+  Tensor<1, dim> PenetratorContact<dim>::contact_force_on_body() const
+  {
+    return impl->force_on_body;
+  }
+
+  template <int dim>
+  double PenetratorContact<dim>::axial_contact_force() const
+  {
+    return impl->force_on_body[dim - 1];
+  }
+
+  template <int dim>
+  unsigned int PenetratorContact<dim>::n_active_contact_nodes() const
+  {
+    return impl->n_active;
+  }
+
+  template <int dim>
+  ContactEnergies PenetratorContact<dim>::energies() const
+  {
+    const Implementation &m = *impl;
+    const double local[3] = {m.local_stored, m.local_friction, m.local_work_on_soil};
+    double global[3];
+    MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_SUM, m.communicator);
+    ContactEnergies energies = m.body_energies;
+    energies.stored_penalty_energy = global[0];
+    energies.friction_dissipation = global[1];
+    energies.work_on_soil = global[2];
+    return energies;
+  }
+
+  template <int dim>
+  void PenetratorContact<dim>::apply(const double time, const std::vector<Point<dim>> &positions,
+                                     const std::vector<Tensor<1, dim>> &velocities,
+                                     std::vector<Tensor<1, dim>> &forces)
+  {
+    Implementation &m = *impl;
+    const unsigned int n_nodes = m.masses.size();
+    if (positions.size() != n_nodes || velocities.size() != n_nodes || forces.size() != n_nodes)
+      throw std::logic_error("PenetratorContact: the engine's owned nodes changed");
+    const double time_step = time - m.last_time;
+    if (time_step < 0.0)
+      throw std::logic_error("PenetratorContact: the engine's time went backwards");
+
+    const Tensor<1, dim> body_displacement = -m.state.position;
+    if (time_step > 0.0)
+      m.advance_body(time_step);
+    const Tensor<1, dim> displacement = body_displacement + m.state.position;
+
+    Tensor<1, dim> lateral_offset = m.state.position;
+    lateral_offset[dim - 1] = 0.0;
+    const double tip = m.state.position[dim - 1];
+    const double kt_ratio = m.parameters.tangential_penalty_ratio;
+    const double tolerance = m.parameters.initial_penetration_tolerance;
+
+    // Forces on the body (dim), active nodes, nodes started inside: one reduction per step.
+    std::array<double, dim + 2> local_sums = {};
+    double deepest_start = 0.0;
+    m.local_stored = 0.0;
+    for (unsigned int i = 0; i < n_nodes; ++i)
+      {
+        const Point<dim> &x = positions[i];
+        double gap = std::numeric_limits<double>::infinity();
+        Tensor<1, dim> normal;
+        Obstacle obstacle = Obstacle::none;
+        if (m.guide_rod_radius > 0.0)
+          {
+            gap = radial_direction(x, normal) - m.guide_rod_radius;
+            obstacle = Obstacle::guide_rod;
+          }
+        const Point<dim> body_frame_point = x - lateral_offset;
+        if (m.near_penetrator(body_frame_point))
+          {
+            const geometry::SurfaceProjection<dim> projection = m.surface.project(body_frame_point, tip);
+            if (projection.signed_distance < gap)
+              {
+                gap = projection.signed_distance;
+                normal = projection.outward_normal;
+                obstacle = Obstacle::penetrator;
+              }
+            if (!m.checked_start && projection.signed_distance < -tolerance)
+              {
+                local_sums[dim + 1] += 1.0;
+                deepest_start = std::max(deepest_start, -projection.signed_distance);
+              }
+          }
+
+        Tensor<1, dim> force;
+        Tensor<1, dim> &history = m.tangential_force[i];
+        const double kn = m.normal_stiffness[i];
+        const double kt = kt_ratio * kn;
+        if (gap < 0.0)
+          {
+            const double penetration = -gap;
+            const double normal_force = kn * penetration;
+            const Tensor<1, dim> obstacle_velocity =
+                obstacle == Obstacle::penetrator ? m.state.velocity : Tensor<1, dim>();
+            const Tensor<1, dim> relative_motion = time_step * (velocities[i] - obstacle_velocity);
+            const Tensor<1, dim> tangential_motion = relative_motion - (relative_motion * normal) * normal;
+            const Tensor<1, dim> carried = history - (history * normal) * normal;
+            const Tensor<1, dim> trial = carried - kt * tangential_motion;
+            const double cap = m.friction_coefficient * normal_force;
+            const double trial_norm = trial.norm();
+            Tensor<1, dim> tangential = trial;
+            if (trial_norm > cap)
+              {
+                tangential = (cap / trial_norm) * trial;
+                // The slip is the tangential motion the stick spring did not take up.
+                const Tensor<1, dim> slip = (tangential - trial) / kt;
+                m.local_friction -= 0.5 * ((carried + tangential) * slip);
+              }
+            history = tangential;
+            force = normal_force * normal + tangential;
+            m.local_stored += 0.5 * kn * penetration * penetration + 0.5 * tangential.norm_square() / kt;
+            local_sums[dim] += 1.0;
+            if (obstacle == Obstacle::penetrator)
+              for (unsigned int d = 0; d < dim; ++d)
+                local_sums[d] -= force[d];
+          }
+        else if (history.norm_square() > 0.0)
+          {
+            // The stick spring of a node that lets go releases its energy: dissipated.
+            m.local_friction += 0.5 * history.norm_square() / kt;
+            history = Tensor<1, dim>();
+          }
+        forces[i] = force;
+        m.local_work_on_soil += 0.5 * ((m.previous_force[i] + force) * (time_step * velocities[i]));
+        m.previous_force[i] = force;
+      }
+
+    std::array<double, dim + 2> sums;
+    MPI_Allreduce(local_sums.data(), sums.data(), sums.size(), MPI_DOUBLE, MPI_SUM, m.communicator);
+    if (!m.checked_start)
+      {
+        deepest_start = dealii::Utilities::MPI::max(deepest_start, m.communicator);
+        m.checked_start = true;
+        m.throw_if_started_inside(static_cast<unsigned int>(sums[dim + 1] + 0.5), deepest_start);
+      }
+
+    Tensor<1, dim> new_force;
+    for (unsigned int d = 0; d < dim; ++d)
+      new_force[d] = sums[d];
+    m.n_active = static_cast<unsigned int>(sums[dim] + 0.5);
+    // Held directions do no work: displacement vanishes there.
+    m.body_energies.work_on_body += 0.5 * ((m.force_on_body + new_force) * displacement);
+    m.body_energies.body_gravity_work -= m.body.mass * m.body.gravity * displacement[dim - 1];
+    m.force_on_body = new_force;
+
+    Tensor<1, dim> acceleration = new_force / m.body.mass;
+    acceleration[dim - 1] -= m.body.gravity;
+    m.state.acceleration = m.free_part(acceleration);
+    if (time_step > 0.0)
+      m.state.previous_time_step = time_step;
+    m.body_energies.body_kinetic = m.body_kinetic(time_step);
+    m.last_time = time;
+  }
+
+  template struct RigidBody<2>;
+  template struct RigidBody<3>;
+  template class PenetratorContact<2>;
+  template class PenetratorContact<3>;
+} // namespace penetrator::solver

@@ -1,0 +1,204 @@
+#pragma once
+
+#include "solver/contact_parameters.h"
+#include "solver/explicit_dynamics.h"
+
+#include <array>
+#include <deal.II/base/point.h>
+#include <deal.II/base/tensor.h>
+#include <memory>
+#include <mpi.h>
+#include <vector>
+
+namespace penetrator::geometry
+{
+  template <int dim>
+  class RigidSurface;
+}
+
+namespace penetrator::solver
+{
+  /**
+   * A rigid body that translates: the penetrator (free along the axis only)
+   * or, for verification, a block free in every direction.
+   */
+  template <int dim>
+  struct RigidBody
+  {
+    /// kg (axisymmetric: the whole body of revolution).
+    double mass = 0.0;
+    /// Acceleration of gravity on the body along -z (the last coordinate), m/s^2; 0 makes it weightless.
+    double gravity = 0.0;
+    /// The directions in which the body moves; the others are held.
+    std::array<bool, dim> free_directions = axis_only();
+
+    static std::array<bool, dim> axis_only()
+    {
+      std::array<bool, dim> free{};
+      free[dim - 1] = true;
+      return free;
+    }
+  };
+
+  /**
+   * The body's central-difference state after a step n: translation of its
+   * frame (in which the RigidSurface is meshed, tip at the origin) in the
+   * soil frame, so position[dim - 1] is the tip height; the half-step
+   * velocity v^{n-1/2} (before the first step: the initial velocity); the
+   * acceleration a^n; the step dt_{n-1} that led to it (0 before the first).
+   * It is what a new PenetratorContact needs to continue a run on a new mesh.
+   */
+  template <int dim>
+  struct RigidBodyState
+  {
+    dealii::Tensor<1, dim> position;
+    dealii::Tensor<1, dim> velocity;
+    dealii::Tensor<1, dim> acceleration;
+    double previous_time_step = 0.0;
+  };
+
+  /**
+   * Energies of the contact and the body since the PenetratorContact was
+   * made, in J (axisymmetric: of the whole body of revolution), with the
+   * engine's midpoint rule: work increments 1/2 (f^n + f^{n+1}) . dt v^{n+1/2}.
+   */
+  struct ContactEnergies
+  {
+    /// Work of the capped tangential forces on the slip, plus the stick springs' energy when a node lets go.
+    double friction_dissipation = 0.0;
+    /// Normal penalty springs 1/2 k_n g^2 plus tangential stick springs 1/2 |f_t|^2 / k_t, now.
+    double stored_penalty_energy = 0.0;
+    /// Work of the contact forces on the soil (the engine books the same work in its external_work).
+    double work_on_soil = 0.0;
+    /// Work of the contact forces on the body.
+    double work_on_body = 0.0;
+
+    /// The engine's kinetic estimate 1/2 M v^{n+1/2} . (v^{n+1/2} + dt_n a^{n+1}) for the body.
+    double body_kinetic = 0.0;
+    /// The body's kinetic energy at the start plus what set_body_velocity() changed it by (the blows).
+    double body_kinetic_input = 0.0;
+    double body_gravity_work = 0.0;
+    /// Kinetic energy central differences add when the step changes (EnergyBalance::step_change_energy).
+    double body_step_change_energy = 0.0;
+
+    /**
+     * The contact's own audit, zero but for the time discretisation of the
+     * steps in which a node enters or leaves contact, or in which its normal
+     * turns (the trapezoidal work then differs from the change of spring energy).
+     */
+    double contact_residual() const
+    {
+      return work_on_soil + work_on_body + stored_penalty_energy + friction_dissipation;
+    }
+    /// The body's own audit: zero to round-off.
+    double body_residual() const
+    {
+      return body_kinetic - body_kinetic_input - work_on_body - body_gravity_work - body_step_change_energy;
+    }
+  };
+
+  /**
+   * Penalty contact with Coulomb friction between the soil nodes of an
+   * ExplicitDynamics engine and a rigid obstacle: the union of a rigid body
+   * bounded by a RigidSurface (the penetrator, moving with the body) and a
+   * fixed guide rod r <= r0 on the axis (absent when r0 = 0). The body is
+   * advanced here with the engine's time steps.
+   *
+   * Every step, at the soil positions x^{n+1}: the body's central-difference
+   * update (v^{n+1/2} = v^{n-1/2} + (dt_{n-1} + dt_n) / 2 a^n, x_b^{n+1} = x_b^n
+   * + dt_n v^{n+1/2}, with dt_n = t^{n+1} - t^n from the engine's callback
+   * time); for every owned node the signed distance g to the obstacle (the
+   * smaller of the rod's r - r0 and the penetrator's); if g < 0 a normal force
+   * k_n (-g) along the obstacle's outward normal (none when g >= 0: no
+   * tension, and the node's history is dropped) and a tangential force from
+   * a stick spring k_t on the tangential relative motion dt (v - v_obstacle),
+   * added to the node's previous tangential force re-projected on the current
+   * tangent plane and capped at tan(delta) times the normal force (slip). The
+   * forces on the penetrator are summed over all ranks into its acceleration
+   * a = F / M - g e_z, restricted to the free directions.
+   *
+   * Penalty stiffness and its stability bound: see ContactParameters; the
+   * frequency omega is taken from the engine's stable step when the contact
+   * is made and by update_penalty(), not every step.
+   *
+   * The constructor installs apply() as the engine's NodalForceCallback, so
+   * the engine must outlive this object (the destructor removes the callback),
+   * as must the surface. Functions marked collective must be called on every
+   * rank of the communicator; apply() is collective through engine.advance().
+   */
+  template <int dim>
+  class PenetratorContact
+  {
+  public:
+    /**
+     * @param communicator The engine's (its triangulation's) communicator.
+     * @param guide_rod_radius r0 in m, >= 0 (0: no rod).
+     * @param interface_friction_angle delta in rad (Soil/Interface friction angle), in [0, pi/2).
+     * @param cfl_safety_factor The engine's Time stepping/CFL safety factor, for the penalty rule.
+     * @param initial_state The body at the engine's current time; its position[dim - 1] is the tip
+     *        height, minus Impacts/Initial embedment when the soil surface is at z = 0.
+     *
+     * Throws std::invalid_argument for a penalty factor beyond the stability
+     * bound ("Contact/Penalty factor"), a non-positive mass, a negative rod
+     * radius or gravity, or a friction angle out of range. The check that no
+     * soil node starts inside the penetrator by more than
+     * Contact/Initial penetration tolerance is made on the first call of
+     * apply() (the engine gives the node positions only there), on all ranks
+     * alike, so the first engine.advance() throws std::invalid_argument:
+     * "the penetrator starts inside the soil beyond the guide rod: N soil
+     * nodes lie up to X mm inside it (Impacts/Initial embedment = E m)".
+     */
+    PenetratorContact(ExplicitDynamics<dim> &engine, MPI_Comm communicator,
+                      const geometry::RigidSurface<dim> &surface, double guide_rod_radius,
+                      const ContactParameters &parameters, double interface_friction_angle,
+                      double cfl_safety_factor, const RigidBody<dim> &body,
+                      const RigidBodyState<dim> &initial_state);
+    ~PenetratorContact();
+    PenetratorContact(const PenetratorContact &) = delete;
+    PenetratorContact &operator=(const PenetratorContact &) = delete;
+
+    /**
+     * Recomputes the penalty stiffnesses from the engine's current stable
+     * step (e.g. at the start of each blow). The springs' stored energy
+     * changes with them without work: call it when the body is at rest.
+     */
+    void update_penalty();
+
+    /**
+     * Sets the body's velocity (m/s; zero in the held directions), e.g. a blow
+     * V = sqrt(2 W / M) along the axis; the change of kinetic energy is booked
+     * in ContactEnergies::body_kinetic_input.
+     */
+    void set_body_velocity(const dealii::Tensor<1, dim> &velocity);
+
+    /// Axial position of the tip in the soil frame, m.
+    double tip_height() const;
+    /// Axial half-step velocity of the body, m/s (positive up).
+    double axial_velocity() const;
+    const RigidBodyState<dim> &body_state() const;
+
+    /// Sum over all ranks of the contact forces on the body at the last step, N.
+    dealii::Tensor<1, dim> contact_force_on_body() const;
+    /// Its axial component, N: positive when the soil pushes the body up (resists penetration).
+    double axial_contact_force() const;
+    /// Soil nodes (all ranks) touching the penetrator or the rod at the last step.
+    unsigned int n_active_contact_nodes() const;
+
+    /// Collective.
+    ContactEnergies energies() const;
+
+    /**
+     * The engine's NodalForceCallback (installed by the constructor; public so
+     * that a caller can wrap it): contact forces on the owned soil nodes at
+     * `time`, and the body advanced to it. Called again at an unchanged time
+     * it re-evaluates the forces without moving the body. Collective.
+     */
+    void apply(double time, const std::vector<dealii::Point<dim>> &positions,
+               const std::vector<dealii::Tensor<1, dim>> &velocities,
+               std::vector<dealii::Tensor<1, dim>> &forces);
+
+  private:
+    struct Implementation;
+    std::unique_ptr<Implementation> impl;
+  };
+} // namespace penetrator::solver
