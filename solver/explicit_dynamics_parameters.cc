@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/utilities.h>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -19,37 +20,58 @@ namespace penetrator::solver
         ids.push_back(static_cast<dealii::types::boundary_id>(id));
       return ids;
     }
+
+    std::string id_list_text(const std::vector<dealii::types::boundary_id> &ids)
+    {
+      std::string text;
+      for (const dealii::types::boundary_id id : ids)
+        text += (text.empty() ? "" : ", ") + std::to_string(id);
+      return text;
+    }
   } // namespace
 
-  void ExplicitDynamicsParameters::declare_parameters(dealii::ParameterHandler &prm)
+  void ExplicitDynamicsParameters::declare_parameters(dealii::ParameterHandler &prm,
+                                                      const ExplicitDynamicsParameters &defaults)
   {
+    const auto number = [](const double value) {
+      std::ostringstream text;
+      text << value;
+      return text.str();
+    };
     using dealii::Patterns::Double;
     using dealii::Patterns::Integer;
     using dealii::Patterns::List;
     prm.enter_subsection("Time stepping");
-    prm.declare_entry("CFL safety factor", "0.8", Double(0.0, 1.0),
+    prm.declare_entry("CFL safety factor", number(defaults.cfl_safety_factor), Double(0.0, 1.0),
                       "Time step as a fraction of the central-difference stability limit, estimated at "
                       "every quadrature point of the current mesh from the P-wave speed and the size of the "
                       "strain-displacement operator (the in-plane gradients and, in axisymmetry, the hoop "
                       "term N/r); dimensionless, in (0, 1].");
-    prm.declare_entry("Linear bulk viscosity", "0.06", Double(0.0),
+    prm.declare_entry("Linear bulk viscosity", number(defaults.linear_bulk_viscosity), Double(0.0),
                       "Coefficient of the bulk viscosity pressure linear in the volumetric strain rate; "
                       "dimensionless, >= 0 (0 switches it off).");
-    prm.declare_entry("Quadratic bulk viscosity", "1.5", Double(0.0),
+    prm.declare_entry("Quadratic bulk viscosity", number(defaults.quadratic_bulk_viscosity), Double(0.0),
                       "Coefficient of the bulk viscosity pressure quadratic in the volumetric strain rate; "
                       "dimensionless, >= 0 (0 switches it off).");
     prm.leave_subsection();
 
     prm.enter_subsection("Boundary conditions");
-    prm.declare_entry("Fixed boundary ids", "", List(Integer(0, 255)),
+    prm.declare_entry("Fixed boundary ids", id_list_text(defaults.fixed_boundary_ids), List(Integer(0, 255)),
                       "Comma-separated mesh boundary ids on which all displacement components are zero.");
-    prm.declare_entry("Roller boundary ids", "", List(Integer(0, 255)),
+    prm.declare_entry("Roller boundary ids", id_list_text(defaults.roller_boundary_ids),
+                      List(Integer(0, 255)),
                       "Comma-separated mesh boundary ids on which the displacement normal to the face is "
                       "zero; the faces must be normal to a coordinate axis.");
-    prm.declare_entry("Absorbing boundary ids", "", List(Integer(0, 255)),
+    prm.declare_entry("Absorbing boundary ids", id_list_text(defaults.absorbing_boundary_ids),
+                      List(Integer(0, 255)),
                       "Comma-separated mesh boundary ids carrying viscous Lysmer-Kuhlemeyer dashpots "
                       "(normal rho c_p, tangential rho c_s) so that waves leave the domain.");
     prm.leave_subsection();
+  }
+
+  void ExplicitDynamicsParameters::declare_parameters(dealii::ParameterHandler &prm)
+  {
+    declare_parameters(prm, ExplicitDynamicsParameters());
   }
 
   void ExplicitDynamicsParameters::parse_parameters(dealii::ParameterHandler &prm)

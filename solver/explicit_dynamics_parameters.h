@@ -37,6 +37,13 @@ namespace penetrator::solver
     /// Boundary ids with viscous Lysmer-Kuhlemeyer dashpots (waves leave the domain).
     std::vector<dealii::types::boundary_id> absorbing_boundary_ids;
 
+    /**
+     * Declares both subsections; the defaults are the values of @p defaults,
+     * so that a program with a fixed set of boundaries (the penetrator run)
+     * documents its own choice as the default.
+     */
+    static void declare_parameters(dealii::ParameterHandler &prm, const ExplicitDynamicsParameters &defaults);
+    /// Declares both subsections with the defaults of a default-constructed object.
     static void declare_parameters(dealii::ParameterHandler &prm);
     void parse_parameters(dealii::ParameterHandler &prm);
 
