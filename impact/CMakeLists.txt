@@ -1,6 +1,8 @@
 add_project_library(impact
   SOURCES
     adaptive_quadrature.cc
+    blow_sequence.cc
+    blow_sequence_parameters.cc
     bracketed_root.cc
     closed_form_model.cc
     closed_form_outputs.cc
@@ -8,6 +10,8 @@ add_project_library(impact
     command_line.cc
     cubic_polynomial.cc
     depth_curve_plot.cc
+    finite_element_outputs.cc
+    finite_element_penetration.cc
     parameter_file.cc
     parameter_range_check.cc
     run_parameters.cc

@@ -152,7 +152,7 @@ namespace penetrator::impact
                          parameters_.closed_form.resistance_curve_points);
     log << "  wrote " << (directory / "closed_form.csv").string() << ", "
         << (directory / "resistance.csv").string() << "\n";
-    log << "  " << plot_depth_curve(directory.string(), parameters_.output.plot_format) << "\n";
+    log << "  " << plot_depth_curve(directory.string(), parameters_.output.plot_format, false) << "\n";
 
     if (!sweep_rows_.empty())
       {

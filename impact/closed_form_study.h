@@ -38,6 +38,9 @@ namespace penetrator::impact
     /** Writes the results into the output directory, which must exist. */
     void write(std::ostream &log) const;
 
+    /** The depth after each blow, 0 to Impacts/Number of impacts. */
+    const std::vector<ImpactRecord> &impact_records() const { return records_; }
+
   private:
     RunParameters parameters_;
     ClosedFormPenetrationModel model_;

@@ -26,7 +26,8 @@ namespace penetrator::impact
     }
   } // namespace
 
-  std::string plot_depth_curve(const std::string &output_directory, const std::string &format)
+  std::string plot_depth_curve(const std::string &output_directory, const std::string &format,
+                               const bool with_finite_element_curve)
   {
     if (format == "none")
       return "plot: not requested (Output/Plot format = none)";
@@ -51,7 +52,11 @@ namespace penetrator::impact
           << "set ylabel 'tip depth D_N (mm)'\n"
           << "set title 'Penetration of the concave arc nose: depth versus impacts'\n"
           << "plot 'closed_form.csv' using 1:($2*1000) skip 1 with linespoints pt 7 ps 0.4 lw 2 "
-          << "title 'closed-form soil-failure model'\n";
+          << "title 'closed-form soil-failure model'";
+      if (with_finite_element_curve)
+        out << ", \\\n     'depth_vs_impact.csv' using 1:($2*1000) skip 1 with linespoints pt 5 ps 0.5 lw 2 "
+            << "title 'finite-element model'";
+      out << "\n";
     });
 
     // gnuplot writes to a temporary name that is renamed once it has

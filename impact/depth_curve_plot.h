@@ -5,7 +5,9 @@
 namespace penetrator::impact
 {
   /**
-   * Plots depth versus impacts from closed_form.csv in output_directory with
+   * Plots depth versus impacts from closed_form.csv (and, with
+   * @p with_finite_element_curve, the finite-element run's depth_vs_impact.csv)
+   * in output_directory with
    * gnuplot into depth_vs_impact.<format> (png or svg), and leaves the gnuplot
    * script depth_vs_impact.gp beside it so the plot can be restyled.
    *
@@ -13,5 +15,6 @@ namespace penetrator::impact
    * was skipped when gnuplot is not installed. Throws std::runtime_error when
    * gnuplot is present but fails.
    */
-  std::string plot_depth_curve(const std::string &output_directory, const std::string &format);
+  std::string plot_depth_curve(const std::string &output_directory, const std::string &format,
+                               bool with_finite_element_curve);
 } // namespace penetrator::impact

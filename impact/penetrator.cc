@@ -1,6 +1,7 @@
 // The penetrator executable: reads a parameter file and runs the models it
 // describes, writing their results into the output directory.
 
+#include "impact/blow_sequence.h"
 #include "impact/closed_form_study.h"
 #include "impact/command_line.h"
 #include "impact/parameter_file.h"
@@ -12,23 +13,47 @@
 #include <deal.II/base/parameter_handler.h>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 #include <system_error>
 
 namespace
 {
   using namespace penetrator;
 
-  void create_output_directory(const std::string &directory)
+  // Rank 0 creates the directory; every rank learns the outcome, so that an
+  // uncreatable directory stops all ranks alike and none writes into nothing.
+  void create_output_directory(const std::string &directory, const MPI_Comm communicator)
   {
-    std::error_code error;
-    std::filesystem::create_directories(directory, error);
-    if (error || !std::filesystem::is_directory(directory))
-      throw std::invalid_argument("Output/Output directory = '" + directory +
-                                  "' cannot be created: " + (error ? error.message() : "not a directory"));
+    std::string failure;
+    if (dealii::Utilities::MPI::this_mpi_process(communicator) == 0)
+      {
+        std::error_code error;
+        std::filesystem::create_directories(directory, error);
+        if (error || !std::filesystem::is_directory(directory))
+          failure = "Output/Output directory = '" + directory +
+                    "' cannot be created: " + (error ? error.message() : "not a directory");
+      }
+    failure = dealii::Utilities::MPI::broadcast(communicator, failure, 0);
+    if (!failure.empty())
+      throw std::invalid_argument(failure);
   }
 
-  void run(const impact::CommandLineOptions &options, const bool is_root)
+  void write_run_log(const dealii::ParameterHandler &prm, const std::string &directory,
+                     const std::string &results)
   {
+    solver::write_file_atomically(
+        (std::filesystem::path(directory) / "run.log").string(), [&](std::ostream &out) {
+          out << "# Parameters used by this run\n";
+          prm.print_parameters(
+              out, dealii::ParameterHandler::OutputStyle(dealii::ParameterHandler::ShortPRM |
+                                                         dealii::ParameterHandler::KeepDeclarationOrder));
+          out << "\n# Results\n" << results;
+        });
+  }
+
+  void run(const impact::CommandLineOptions &options, const MPI_Comm communicator)
+  {
+    const bool is_root = dealii::Utilities::MPI::this_mpi_process(communicator) == 0;
     dealii::ParameterHandler prm;
     impact::declare_run_parameters(prm);
 
@@ -49,27 +74,38 @@ namespace
         prm.leave_subsection();
       }
     const impact::RunParameters parameters = impact::parse_run_parameters(prm);
+    // Every rank computes the cheap closed-form model, so that a value it
+    // refuses stops every rank before any output.
     const impact::ClosedFormStudy closed_form_study(prm, parameters);
+    create_output_directory(parameters.output.directory, communicator);
 
-    // The closed-form model is serial and cheap: rank 0 runs it and writes.
-    if (!is_root)
-      return;
-    create_output_directory(parameters.output.directory);
-
-    impact::TeeStream log(std::cout);
+    std::ostringstream discarded;
+    impact::TeeStream log(is_root ? std::cout : discarded);
     log << "penetrator: parameter file " << options.parameter_file << ", output directory "
         << parameters.output.directory << "\n";
-    closed_form_study.write(log);
+    if (is_root)
+      closed_form_study.write(log);
 
-    const std::filesystem::path directory(parameters.output.directory);
-    solver::write_file_atomically((directory / "run.log").string(), [&](std::ostream &out) {
-      out << "# Parameters used by this run\n";
-      prm.print_parameters(
-          out, dealii::ParameterHandler::OutputStyle(dealii::ParameterHandler::ShortPRM |
-                                                     dealii::ParameterHandler::KeepDeclarationOrder));
-      out << "\n# Results\n" << log.copy();
-    });
-    std::cout << "  wrote " << (directory / "run.log").string() << std::endl;
+    const std::string &directory = parameters.output.directory;
+    if (parameters.blow_sequence.run_finite_element_model)
+      {
+        try
+          {
+            impact::run_blow_sequence(parameters, closed_form_study.impact_records(), communicator, log);
+          }
+        catch (const std::exception &error)
+          {
+            // The terminal gets the error from main(); the log keeps it beside the results.
+            if (is_root)
+              write_run_log(prm, directory, log.copy() + "error: " + impact::one_line_message(error) + "\n");
+            throw;
+          }
+      }
+    if (is_root)
+      {
+        write_run_log(prm, directory, log.copy());
+        std::cout << "  wrote " << (std::filesystem::path(directory) / "run.log").string() << std::endl;
+      }
   }
 } // namespace
 
@@ -79,7 +115,7 @@ int main(int argc, char **argv)
   const bool is_root = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
   try
     {
-      run(impact::parse_command_line(argc, argv), is_root);
+      run(impact::parse_command_line(argc, argv), MPI_COMM_WORLD);
     }
   catch (const impact::CommandLineError &error)
     {

@@ -1,6 +1,7 @@
 #include "impact/run_parameters.h"
 
 #include "geometry/penetrator_surface_mesh.h"
+#include "geometry/soil_mesh.h"
 #include "impact/parameter_range_check.h"
 
 #include <cmath>
@@ -238,6 +239,16 @@ namespace penetrator::impact
     declare_closed_form(prm);
     declare_output(prm);
     declare_sweep(prm);
+
+    geometry::SoilDomain::declare_parameters(prm);
+    geometry::SoilMeshParameters::declare_parameters(prm);
+    solver::ExplicitDynamicsParameters engine_defaults;
+    // Waves of each blow leave through the bottom and the far side.
+    engine_defaults.absorbing_boundary_ids = {geometry::soil_boundary_id::bottom,
+                                              geometry::soil_boundary_id::outer_side};
+    solver::ExplicitDynamicsParameters::declare_parameters(prm, engine_defaults);
+    solver::ContactParameters::declare_parameters(prm);
+    BlowSequenceParameters::declare_parameters(prm);
   }
 
   RunParameters parse_run_parameters(dealii::ParameterHandler &prm)
@@ -276,6 +287,17 @@ namespace penetrator::impact
       SubsectionScope scope(prm, "Parameter sweep");
       p.sweep = parse_sweep(prm);
     }
+
+    p.soil_domain.parse_parameters(prm);
+    p.soil_domain.check(p.penetrator.shell_radius);
+    p.mesh.parse_parameters(prm);
+    p.mesh.check(p.soil_domain.outer_radius - p.soil_domain.guide_rod_radius, p.soil_domain.depth);
+    p.engine.density = p.soil.density;
+    p.engine.gravity = p.gravity;
+    p.engine.parse_parameters(prm);
+    p.contact.parse_parameters(prm);
+    p.contact.check_stability(p.engine.cfl_safety_factor);
+    p.blow_sequence.parse_parameters(prm);
     return p;
   }
 } // namespace penetrator::impact

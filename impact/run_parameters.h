@@ -1,6 +1,10 @@
 #pragma once
 
+#include "geometry/soil_domain.h"
+#include "impact/blow_sequence_parameters.h"
 #include "materials/mohr_coulomb_parameters.h"
+#include "solver/contact_parameters.h"
+#include "solver/explicit_dynamics_parameters.h"
 
 #include <string>
 #include <vector>
@@ -62,6 +66,7 @@ namespace penetrator::impact
 
   struct RunParameters
   {
+    // Closed-form and finite-element models
     PenetratorParameters penetrator;
     SoilParameters soil;
     double gravity; ///< m/s^2
@@ -69,6 +74,14 @@ namespace penetrator::impact
     ClosedFormParameters closed_form;
     OutputParameters output;
     SweepParameters sweep;
+
+    // Finite-element model only
+    geometry::SoilDomain soil_domain;
+    geometry::SoilMeshParameters mesh;
+    /// Time stepping and boundary conditions; density and gravity are copied from Soil and Environment.
+    solver::ExplicitDynamicsParameters engine;
+    solver::ContactParameters contact;
+    BlowSequenceParameters blow_sequence;
   };
 
   /** Declares every entry a run reads, each documented with unit and range. */

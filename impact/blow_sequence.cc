@@ -1,0 +1,118 @@
+#include "impact/blow_sequence.h"
+
+#include "impact/depth_curve_plot.h"
+#include "impact/finite_element_outputs.h"
+#include "impact/finite_element_penetration.h"
+
+#include <chrono>
+#include <cmath>
+#include <deal.II/base/mpi.h>
+#include <filesystem>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+namespace penetrator::impact
+{
+  namespace
+  {
+    std::string duration_text(const double seconds)
+    {
+      std::ostringstream text;
+      text << std::fixed << std::setprecision(seconds < 100 ? 1 : 0);
+      if (seconds < 120)
+        text << seconds << " s";
+      else if (seconds < 7200)
+        text << seconds / 60 << " min";
+      else
+        text << seconds / 3600 << " h";
+      return text.str();
+    }
+
+    void report_blow(std::ostream &log, const BlowRecord &record, const unsigned int n_blows,
+                     const double reference_energy, const double wall_seconds, const double seconds_left)
+    {
+      std::ostringstream line;
+      line << std::fixed << std::setprecision(3);
+      if (record.blow == 0)
+        line << "  settling under the weight: depth " << record.depth * 1e3 << " mm";
+      else
+        line << "  blow " << record.blow << " of " << n_blows << ": depth " << record.depth * 1e3 << " mm (+"
+             << record.increment * 1e3 << " mm), peak force " << std::setprecision(1) << record.peak_force
+             << " N, energy residual " << std::setprecision(2)
+             << 100.0 * record.energy_residual / reference_energy << " % of W";
+      line << std::setprecision(2) << ", " << record.steps << " steps (" << record.simulated_time * 1e3
+           << " ms) in " << duration_text(wall_seconds);
+      if (record.blow > 0 && record.blow < n_blows)
+        line << ", about " << duration_text(seconds_left) << " left";
+      log << line.str() << std::endl;
+    }
+  } // namespace
+
+  void run_blow_sequence(const RunParameters &parameters, const std::vector<ImpactRecord> &closed_form,
+                         MPI_Comm communicator, std::ostream &log)
+  {
+    using clock = std::chrono::steady_clock;
+    const bool is_root = dealii::Utilities::MPI::this_mpi_process(communicator) == 0;
+    const std::filesystem::path directory(parameters.output.directory);
+    const unsigned int n_blows = parameters.impacts.number_of_impacts;
+    const auto &sequence = parameters.blow_sequence;
+
+    FiniteElementPenetration model(parameters, communicator);
+    log << "Finite-element model (axisymmetric, explicit dynamics, " << model.n_cells() << " soil cells, "
+        << dealii::Utilities::MPI::n_mpi_processes(communicator) << " MPI rank(s))" << std::endl;
+
+    std::vector<BlowRecord> records;
+    unsigned int frame = 0;
+    std::string plot_message;
+    const auto write_results = [&] {
+      if (!is_root)
+        return;
+      write_depth_vs_impact_csv((directory / "depth_vs_impact.csv").string(), records);
+      write_comparison_csv((directory / "comparison.csv").string(), records, closed_form);
+      plot_message = plot_depth_curve(directory.string(), parameters.output.plot_format, true);
+    };
+
+    const auto start = clock::now();
+    unsigned int blow = 0;
+    try
+      {
+        for (; blow <= n_blows; ++blow)
+          {
+            const auto blow_start = clock::now();
+            const auto sub_blow_frame = [&](const double time_in_blow) {
+              model.write_frame(directory.string(), frame++,
+                                blow - 1.0 + time_in_blow / sequence.maximum_blow_duration);
+            };
+            records.push_back(blow == 0 ? model.settle() : model.strike(blow, sub_blow_frame));
+            model.write_frame(directory.string(), frame++, blow);
+            write_results();
+
+            const double wall = std::chrono::duration<double>(clock::now() - blow_start).count();
+            const double elapsed = std::chrono::duration<double>(clock::now() - start).count();
+            const double seconds_left = blow > 0 ? elapsed / (blow + 1) * (n_blows - blow) : 0.0;
+            report_blow(log, records.back(), n_blows, parameters.impacts.impact_energy, wall, seconds_left);
+          }
+      }
+    catch (const std::exception &error)
+      {
+        write_results();
+        const std::string done = records.empty()
+                                     ? std::string("no blow was completed")
+                                     : "blows 0 to " + std::to_string(records.back().blow) + " are in " +
+                                           (directory / "depth_vs_impact.csv").string();
+        throw std::runtime_error(
+            "finite-element run stopped in " +
+            (blow == 0 ? std::string("the settling under the weight") : "blow " + std::to_string(blow)) +
+            ": " + error.what() + " (" + done + ")");
+      }
+
+    const BlowRecord &last = records.back();
+    const double reference = closed_form.at(std::min<std::size_t>(last.blow, closed_form.size() - 1)).depth;
+    log << "  depth after " << last.blow << " blows: finite-element " << last.depth * 1e3
+        << " mm, closed-form " << reference * 1e3 << " mm (ratio " << last.depth / reference << ")\n"
+        << "  wrote " << (directory / "depth_vs_impact.csv").string() << ", "
+        << (directory / "comparison.csv").string() << ", " << (directory / "solution.pvd").string() << "\n  "
+        << plot_message << std::endl;
+  }
+} // namespace penetrator::impact

@@ -1,0 +1,27 @@
+#pragma once
+
+#include "impact/closed_form_model.h"
+#include "impact/run_parameters.h"
+
+#include <mpi.h>
+#include <ostream>
+#include <vector>
+
+namespace penetrator::impact
+{
+  /**
+   * The finite-element run of a parameter file: settles the penetrator
+   * under its weight, strikes it Impacts/Number of impacts times, and after
+   * every blow rewrites depth_vs_impact.csv, comparison.csv (against
+   * @p closed_form) and the plot, and writes the ParaView frame(s), so that
+   * whatever stops the run the blows done are on disk. Reports progress
+   * (blow k of N, depth, time per blow, estimated time left) on @p log, which
+   * only rank 0 writes to.
+   *
+   * An error during a blow (a blow that does not come to rest, an inverted
+   * element) is rethrown, naming the blow, after the blows done are written.
+   * Collective over @p communicator.
+   */
+  void run_blow_sequence(const RunParameters &parameters, const std::vector<ImpactRecord> &closed_form,
+                         MPI_Comm communicator, std::ostream &log);
+} // namespace penetrator::impact

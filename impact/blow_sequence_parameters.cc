@@ -1,0 +1,78 @@
+#include "impact/blow_sequence_parameters.h"
+
+#include "impact/parameter_range_check.h"
+
+#include <deal.II/base/parameter_handler.h>
+#include <sstream>
+
+namespace penetrator::impact
+{
+  namespace
+  {
+    std::string text_of(const double value)
+    {
+      std::ostringstream text;
+      text << value;
+      return text.str();
+    }
+  } // namespace
+
+  void BlowSequenceParameters::declare_parameters(dealii::ParameterHandler &prm)
+  {
+    using dealii::Patterns::Bool;
+    using dealii::Patterns::Double;
+    using dealii::Patterns::Integer;
+    const BlowSequenceParameters defaults;
+    prm.enter_subsection("Blow sequence");
+    prm.declare_entry("Run finite-element model", defaults.run_finite_element_model ? "true" : "false",
+                      Bool(),
+                      "Whether the run drives the finite-element penetrator blow by blow (false: the "
+                      "closed-form model only, which takes a second).");
+    prm.declare_entry("Rest kinetic energy fraction", text_of(defaults.rest_kinetic_energy_fraction),
+                      Double(),
+                      "A blow is over when the kinetic energy of soil and penetrator together stays below "
+                      "this fraction of the impact energy W for the rest hold time. Unit: dimensionless. "
+                      "Range: (0, 1).");
+    prm.declare_entry(
+        "Rest acceleration fraction", text_of(defaults.rest_acceleration_fraction), Double(),
+        "A blow is over only if the penetrator's mean acceleration over the rest hold time (its "
+        "velocity change over that time) is below this fraction of Environment/Gravity, so a "
+        "penetrator that has just begun to sink under its weight does not pass for one at "
+        "rest. Unit: dimensionless. Range: (0, 1).");
+    prm.declare_entry("Rest hold time", text_of(defaults.rest_hold_time), Double(),
+                      "How long the kinetic energy must stay below its threshold before the blow counts as "
+                      "over; longer than the rebound's half period. Unit: s. Range: (0, inf).");
+    prm.declare_entry("Maximum blow duration", text_of(defaults.maximum_blow_duration), Double(),
+                      "Simulated time after which a blow that has not come to rest stops the run with an "
+                      "error (the blows done are kept). Unit: s. Range: (0, inf).");
+    prm.declare_entry("Frames per blow", std::to_string(defaults.frames_per_blow), Integer(1),
+                      "ParaView frames written per blow: 1 writes the state at rest only; n > 1 also writes "
+                      "up to n - 1 frames during the blow, one every Sub-blow frame interval. Their time "
+                      "value is k - 1 + t / Maximum blow duration for blow k, t the time since the blow. "
+                      "Range: [1, inf).");
+    prm.declare_entry("Sub-blow frame interval", text_of(defaults.sub_blow_frame_interval), Double(),
+                      "Simulated time between the frames written during a blow. Unit: s. Range: (0, inf).");
+    prm.leave_subsection();
+  }
+
+  void BlowSequenceParameters::parse_parameters(dealii::ParameterHandler &prm)
+  {
+    const std::string s = "Blow sequence/";
+    prm.enter_subsection("Blow sequence");
+    run_finite_element_model = prm.get_bool("Run finite-element model");
+    rest_kinetic_energy_fraction = prm.get_double("Rest kinetic energy fraction");
+    rest_acceleration_fraction = prm.get_double("Rest acceleration fraction");
+    rest_hold_time = prm.get_double("Rest hold time");
+    maximum_blow_duration = prm.get_double("Maximum blow duration");
+    frames_per_blow = prm.get_integer("Frames per blow");
+    sub_blow_frame_interval = prm.get_double("Sub-blow frame interval");
+    prm.leave_subsection();
+    check_parameter_range(s + "Rest kinetic energy fraction", rest_kinetic_energy_fraction, "",
+                          {0.0, false, 1.0, false});
+    check_parameter_range(s + "Rest acceleration fraction", rest_acceleration_fraction, "",
+                          {0.0, false, 1.0, false});
+    check_parameter_range(s + "Rest hold time", rest_hold_time, "s", positive());
+    check_parameter_range(s + "Maximum blow duration", maximum_blow_duration, "s", positive());
+    check_parameter_range(s + "Sub-blow frame interval", sub_blow_frame_interval, "s", positive());
+  }
+} // namespace penetrator::impact

@@ -1,0 +1,40 @@
+#include "impact/finite_element_outputs.h"
+
+#include "solver/atomic_file.h"
+
+#include <algorithm>
+
+namespace penetrator::impact
+{
+  void write_depth_vs_impact_csv(const std::string &path, const std::vector<BlowRecord> &records)
+  {
+    solver::write_file_atomically(path, [&](std::ostream &out) {
+      out.precision(12);
+      out << "blow,depth_m,increment_m,peak_force_N,plastic_work_J,friction_work_J,absorbed_J,"
+             "energy_residual_J,impact_energy_J,elastic_energy_change_J,kinetic_energy_change_J,"
+             "gravity_work_J,viscous_work_J,simulated_time_s,steps,min_scaled_jacobian\n";
+      for (const BlowRecord &r : records)
+        out << r.blow << ',' << r.depth << ',' << r.increment << ',' << r.peak_force << ',' << r.plastic_work
+            << ',' << r.friction_work << ',' << r.absorbed << ',' << r.energy_residual << ','
+            << r.impact_energy << ',' << r.elastic_energy_change << ',' << r.kinetic_energy_change << ','
+            << r.gravity_work << ',' << r.viscous_work << ',' << r.simulated_time << ',' << r.steps << ','
+            << r.min_scaled_jacobian << '\n';
+    });
+  }
+
+  void write_comparison_csv(const std::string &path, const std::vector<BlowRecord> &finite_element,
+                            const std::vector<ImpactRecord> &closed_form)
+  {
+    solver::write_file_atomically(path, [&](std::ostream &out) {
+      out.precision(12);
+      out << "blow,fe_depth_m,closed_form_depth_m,ratio\n";
+      for (const BlowRecord &fe : finite_element)
+        {
+          if (fe.blow == 0 || fe.blow >= closed_form.size())
+            continue;
+          const double reference = closed_form[fe.blow].depth;
+          out << fe.blow << ',' << fe.depth << ',' << reference << ',' << fe.depth / reference << '\n';
+        }
+    });
+  }
+} // namespace penetrator::impact
