@@ -7,3 +7,14 @@ target_compile_definitions(penetrator_executable_test PRIVATE
   PENETRATOR_EXECUTABLE="$<TARGET_FILE:penetrator>"
   PENETRATOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(penetrator_executable_test penetrator)
+
+add_gtest(blow_sequence_run_test SOURCES blow_sequence_run_test.cc DEPENDS GTest::gtest_main
+  LABELS integration TIMEOUT 900)
+target_compile_definitions(blow_sequence_run_test PRIVATE
+  PENETRATOR_EXECUTABLE="$<TARGET_FILE:penetrator>"
+  PENETRATOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MPIEXEC_EXECUTABLE="${MPIEXEC_EXECUTABLE}")
+add_dependencies(blow_sequence_run_test penetrator)
+foreach(test penetrator_executable_test blow_sequence_run_test)
+  target_include_directories(${test} PRIVATE ${PROJECT_SOURCE_DIR})
+endforeach()

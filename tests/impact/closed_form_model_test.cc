@@ -5,10 +5,10 @@
 // (not the model's polynomial Newton or Illinois), tabulated coefficients,
 // and the energy balance of section 4.
 
-#include "support/composite_gauss.h"
 #include "geometry/concave_arc_nose.h"
 #include "impact/closed_form_model.h"
 #include "materials/soil_mechanics_coefficients.h"
+#include "support/composite_gauss.h"
 
 #include <cmath>
 #include <gtest/gtest.h>

@@ -1,11 +1,11 @@
 // The numerical building blocks of the closed-form model, each against an
 // independent oracle.
 
-#include "support/composite_gauss.h"
 #include "impact/adaptive_quadrature.h"
 #include "impact/bracketed_root.h"
 #include "impact/cubic_polynomial.h"
 #include "impact/sin_cos_power_integral.h"
+#include "support/composite_gauss.h"
 
 #include <cmath>
 #include <gtest/gtest.h>

@@ -2,69 +2,34 @@
 // line naming the entry, its value and the allowed range, and leaves no
 // output; good input writes the documented files.
 
+#include "tests/impact/penetrator_run_support.h"
+
 #include <cmath>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <gtest/gtest.h>
 #include <regex>
-#include <sstream>
-#include <string>
 #include <vector>
 
 namespace fs = std::filesystem;
 
 namespace
 {
-  const std::string executable = PENETRATOR_EXECUTABLE;
   const std::string reference_file =
       std::string(PENETRATOR_SOURCE_DIR) + "/parameter_files/reference_psi2.prm";
   const std::string sweep_file = std::string(PENETRATOR_SOURCE_DIR) + "/parameter_files/sweep_psi.prm";
 
-  std::string read(const fs::path &path)
+  using penetrator::testing::read;
+  using penetrator::testing::RunResult;
+  using penetrator::testing::write;
+
+  // These tests are about the closed-form model and the parameter file; the
+  // finite-element runs have their own test (blow_sequence_run_test).
+  std::string closed_form_only(const std::string &content)
   {
-    std::ifstream file(path);
-    std::ostringstream content;
-    content << file.rdbuf();
-    return content.str();
+    return content + "\nsubsection Blow sequence\n  set Run finite-element model = false\nend\n";
   }
 
-  void write(const fs::path &path, const std::string &content)
-  {
-    std::ofstream(path) << content;
-  }
-
-  struct RunResult
-  {
-    int exit_status;
-    std::string standard_output;
-    std::string standard_error;
-  };
-
-  // A scratch directory per test, removed afterwards.
-  class PenetratorExecutable : public ::testing::Test
+  class PenetratorExecutable : public penetrator::testing::PenetratorRun
   {
   protected:
-    void SetUp() override
-    {
-      const auto *info = ::testing::UnitTest::GetInstance()->current_test_info();
-      scratch = fs::temp_directory_path() /
-                ("penetrator_test_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-      fs::remove_all(scratch);
-      fs::create_directories(scratch);
-    }
-    void TearDown() override { fs::remove_all(scratch); }
-
-    RunResult run(const std::string &arguments) const
-    {
-      const std::string command = "'" + executable + "' " + arguments + " > '" +
-                                  (scratch / "stdout").string() + "' 2> '" + (scratch / "stderr").string() +
-                                  "'";
-      const int status = std::system(command.c_str());
-      return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read(scratch / "stdout"),
-              read(scratch / "stderr")};
-    }
-
     // The reference file with one entry of one subsection replaced.
     std::string reference_with(const std::string &subsection, const std::string &entry,
                                const std::string &value) const
@@ -87,10 +52,8 @@ namespace
           output << line << '\n';
         }
       EXPECT_TRUE(replaced) << subsection << "/" << entry << " is not in the reference file";
-      return output.str();
+      return closed_form_only(output.str());
     }
-
-    fs::path scratch;
   };
 
   struct BadInput
@@ -255,7 +218,9 @@ TEST_F(PenetratorExecutable, RefusesAnUnknownOption)
 TEST_F(PenetratorExecutable, ReferenceRunWritesTheDocumentedFiles)
 {
   const fs::path out = scratch / "reference";
-  const RunResult result = run("--output-directory '" + out.string() + "' '" + reference_file + "'");
+  write(scratch / "reference.prm", closed_form_only(read(reference_file)));
+  const RunResult result =
+      run("--output-directory '" + out.string() + "' '" + (scratch / "reference.prm").string() + "'");
   ASSERT_EQ(result.exit_status, 0) << result.standard_error;
   EXPECT_EQ(result.standard_error, "");
 
@@ -331,12 +296,14 @@ TEST_F(PenetratorExecutable, PrintedDefaultsAreACompleteDocumentedParameterFile)
         << subsection;
 
   // The defaults are the reference case: running them gives the same curve.
-  write(scratch / "defaults.prm", printed.standard_output);
+  write(scratch / "defaults.prm", closed_form_only(printed.standard_output));
   ASSERT_EQ(run("--output-directory '" + (scratch / "defaults").string() + "' '" +
                 (scratch / "defaults.prm").string() + "'")
                 .exit_status,
             0);
-  ASSERT_EQ(run("--output-directory '" + (scratch / "reference").string() + "' '" + reference_file + "'")
+  write(scratch / "reference.prm", closed_form_only(read(reference_file)));
+  ASSERT_EQ(run("--output-directory '" + (scratch / "reference").string() + "' '" +
+                (scratch / "reference.prm").string() + "'")
                 .exit_status,
             0);
   EXPECT_EQ(read(scratch / "defaults" / "closed_form.csv"), read(scratch / "reference" / "closed_form.csv"));

@@ -1,0 +1,181 @@
+// The finite-element blow sequence as a user runs it (parameter_files/
+// coarse_five_blows.prm, 5 blows on a coarse mesh):
+// - the per-blow energy audit closes to 2 % of the impact energy (issue 6;
+//   what it leaves out is the bulk viscosity's dissipation and the
+//   time-integration error, both small at this mesh);
+// - 1 and 2 MPI ranks give the same depths to 1e-8 relative (the ranks
+//   differ only in the order of floating-point sums);
+// - the files of the issue with their headers, and comparison.csv is the
+//   FE depth over the closed-form depth of closed_form.csv;
+// - bad runs stop with one line naming the cause and keep the blows done.
+
+#include "tests/impact/penetrator_run_support.h"
+
+#include <cmath>
+#include <map>
+#include <regex>
+#include <vector>
+
+namespace
+{
+  namespace fs = std::filesystem;
+  using penetrator::testing::read;
+  using penetrator::testing::RunResult;
+  using penetrator::testing::write;
+
+  const std::string coarse_file =
+      std::string(PENETRATOR_SOURCE_DIR) + "/parameter_files/coarse_five_blows.prm";
+  const std::string two_ranks = std::string(MPIEXEC_EXECUTABLE) + " -np 2";
+
+  /** A CSV file as its header and its rows of numbers. */
+  struct Table
+  {
+    std::string header;
+    std::vector<std::map<std::string, double>> rows;
+  };
+
+  Table read_table(const fs::path &path)
+  {
+    std::istringstream csv(read(path));
+    Table table;
+    std::getline(csv, table.header);
+    std::vector<std::string> columns;
+    {
+      std::istringstream names(table.header);
+      std::string name;
+      while (std::getline(names, name, ','))
+        columns.push_back(name);
+    }
+    std::string line;
+    while (std::getline(csv, line))
+      {
+        std::istringstream fields(line);
+        std::string field;
+        std::map<std::string, double> row;
+        for (const std::string &column : columns)
+          {
+            std::getline(fields, field, ',');
+            row[column] = std::stod(field);
+          }
+        table.rows.push_back(row);
+      }
+    return table;
+  }
+
+  class BlowSequenceRun : public penetrator::testing::PenetratorRun
+  {
+  protected:
+    // The coarse case with entries appended (a later `set` of an entry wins).
+    std::string coarse_with(const std::string &subsection, const std::string &settings) const
+    {
+      return read(coarse_file) + "\nsubsection " + subsection + "\n" + settings + "\nend\n";
+    }
+
+    RunResult run_file(const std::string &content, const std::string &name, const std::string &launcher = "")
+    {
+      write(scratch / (name + ".prm"), content);
+      return run("--output-directory '" + (scratch / name).string() + "' '" +
+                     (scratch / (name + ".prm")).string() + "'",
+                 launcher);
+    }
+  };
+
+  TEST_F(BlowSequenceRun, OneAndTwoRanksGiveTheSameCurveAndTheAuditCloses)
+  {
+    const RunResult serial = run_file(read(coarse_file), "serial");
+    ASSERT_EQ(serial.exit_status, 0) << serial.standard_error;
+    const RunResult parallel = run_file(read(coarse_file), "parallel", two_ranks);
+    ASSERT_EQ(parallel.exit_status, 0) << parallel.standard_error;
+
+    const Table one = read_table(scratch / "serial" / "depth_vs_impact.csv");
+    const Table two = read_table(scratch / "parallel" / "depth_vs_impact.csv");
+    EXPECT_EQ(
+        one.header.rfind("blow,depth_m,increment_m,peak_force_N,plastic_work_J,friction_work_J,absorbed_J,"
+                         "energy_residual_J",
+                         0),
+        0u)
+        << one.header;
+    ASSERT_EQ(one.rows.size(), 6u);
+    ASSERT_EQ(two.rows.size(), 6u);
+    double previous_depth = 0.0;
+    for (unsigned int blow = 0; blow < one.rows.size(); ++blow)
+      {
+        const auto &row = one.rows[blow];
+        EXPECT_EQ(row.at("blow"), blow);
+        EXPECT_NEAR(two.rows[blow].at("depth_m"), row.at("depth_m"), 1e-8 * row.at("depth_m")) << blow;
+        if (blow == 0)
+          continue;
+        // The audit of the issue, per blow.
+        EXPECT_LE(std::abs(row.at("energy_residual_J")), 0.02 * row.at("impact_energy_J")) << "blow " << blow;
+        EXPECT_NEAR(row.at("impact_energy_J"), 1.0, 1e-9);
+        // The soil's strength stops the penetrator a little deeper each blow.
+        EXPECT_GT(row.at("depth_m"), previous_depth);
+        EXPECT_NEAR(row.at("increment_m"), row.at("depth_m") - previous_depth, 1e-12);
+        EXPECT_GT(row.at("plastic_work_J"), 0.0);
+        EXPECT_GT(row.at("friction_work_J"), 0.0);
+        // At least the weight, and a blow's deceleration far more.
+        EXPECT_GT(row.at("peak_force_N"), 0.42 * 9.81);
+        previous_depth = row.at("depth_m");
+      }
+
+    const Table comparison = read_table(scratch / "serial" / "comparison.csv");
+    const Table closed_form = read_table(scratch / "serial" / "closed_form.csv");
+    EXPECT_EQ(comparison.header, "blow,fe_depth_m,closed_form_depth_m,ratio");
+    ASSERT_EQ(comparison.rows.size(), 5u);
+    for (const auto &row : comparison.rows)
+      {
+        const auto blow = static_cast<unsigned int>(row.at("blow"));
+        EXPECT_DOUBLE_EQ(row.at("fe_depth_m"), one.rows[blow].at("depth_m"));
+        EXPECT_DOUBLE_EQ(row.at("closed_form_depth_m"), closed_form.rows[blow].at("depth_m"));
+        EXPECT_NEAR(row.at("ratio"), row.at("fe_depth_m") / row.at("closed_form_depth_m"), 1e-12);
+      }
+
+    // One ParaView frame per blow (blow 0 included), and the plot.
+    const std::string pvd = read(scratch / "serial" / "solution.pvd");
+    EXPECT_EQ(std::distance(std::sregex_iterator(pvd.begin(), pvd.end(), std::regex("<DataSet ")),
+                            std::sregex_iterator()),
+              6);
+    EXPECT_EQ(read(scratch / "serial" / "depth_vs_impact.png").substr(1, 3), "PNG");
+    // Progress on the terminal: blow k of N with the time left.
+    EXPECT_TRUE(std::regex_search(serial.standard_output, std::regex(R"(blow 3 of 5: depth \d+\.\d+ mm)")))
+        << serial.standard_output;
+    EXPECT_NE(serial.standard_output.find("left"), std::string::npos);
+  }
+
+  TEST_F(BlowSequenceRun, ABlowThatDoesNotComeToRestStopsTheRunAndKeepsTheBlowsDone)
+  {
+    // Without the weight the settling ends at once; a blow cannot end in 0.2 ms.
+    const RunResult result = run_file(
+        coarse_with("Impacts", "  set Include weight = false") +
+            coarse_with("Blow sequence", "  set Maximum blow duration = 2e-4\n  set Rest hold time = 1e-4"),
+        "restless");
+    EXPECT_NE(result.exit_status, 0);
+    EXPECT_NE(result.standard_error.find("Blow sequence/Maximum blow duration"), std::string::npos)
+        << result.standard_error;
+    EXPECT_NE(result.standard_error.find("blow 1"), std::string::npos) << result.standard_error;
+    EXPECT_EQ(std::count(result.standard_error.begin(), result.standard_error.end(), '\n'), 1)
+        << result.standard_error;
+    const Table kept = read_table(scratch / "restless" / "depth_vs_impact.csv");
+    ASSERT_EQ(kept.rows.size(), 1u);
+    EXPECT_EQ(kept.rows[0].at("blow"), 0.0);
+    EXPECT_NE(read(scratch / "restless" / "run.log").find("has not come to rest"), std::string::npos);
+  }
+
+  TEST_F(BlowSequenceRun, APenetratorStartingInsideTheSoilIsRefused)
+  {
+    const RunResult result = run_file(coarse_with("Impacts", "  set Initial embedment = 0.03"), "inside");
+    EXPECT_NE(result.exit_status, 0);
+    EXPECT_NE(result.standard_error.find("inside the soil"), std::string::npos) << result.standard_error;
+    EXPECT_NE(result.standard_error.find("Impacts/Initial embedment"), std::string::npos)
+        << result.standard_error;
+  }
+
+  TEST_F(BlowSequenceRun, APenaltyThatMakesTheStepUnstableIsRefused)
+  {
+    const RunResult result = run_file(coarse_with("Contact", "  set Penalty factor = 5"), "penalty");
+    EXPECT_NE(result.exit_status, 0);
+    EXPECT_NE(result.standard_error.find("Contact/Penalty factor"), std::string::npos)
+        << result.standard_error;
+    EXPECT_FALSE(fs::exists(scratch / "penalty")) << "refused before any output";
+  }
+} // namespace
