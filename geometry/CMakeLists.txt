@@ -10,6 +10,7 @@ endif()
 
 add_project_library(geometry
   SOURCES
+    axial_clearance.cc
     concave_arc_nose.cc
     gmsh_node_table.cc
     gmsh_session.cc

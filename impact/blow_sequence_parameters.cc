@@ -28,20 +28,16 @@ namespace penetrator::impact
                       Bool(),
                       "Whether the run drives the finite-element penetrator blow by blow (false: the "
                       "closed-form model only, which takes a second).");
-    prm.declare_entry("Rest kinetic energy fraction", text_of(defaults.rest_kinetic_energy_fraction),
-                      Double(),
-                      "A blow is over when the kinetic energy of soil and penetrator together stays below "
-                      "this fraction of the impact energy W for the rest hold time. Unit: dimensionless. "
-                      "Range: (0, 1).");
-    prm.declare_entry(
-        "Rest acceleration fraction", text_of(defaults.rest_acceleration_fraction), Double(),
-        "A blow is over only if the penetrator's mean acceleration over the rest hold time (its "
-        "velocity change over that time) is below this fraction of Environment/Gravity, so a "
-        "penetrator that has just begun to sink under its weight does not pass for one at "
-        "rest. Unit: dimensionless. Range: (0, 1).");
+    prm.declare_entry("Rest velocity", text_of(defaults.rest_velocity), Double(),
+                      "A blow is over when the penetrator has moved slower than this, and the soil's kinetic "
+                      "energy has stayed below its threshold, for the rest hold time. Unit: m/s. "
+                      "Range: (0, inf).");
+    prm.declare_entry("Rest kinetic energy fraction", text_of(defaults.rest_kinetic_energy_fraction), Double(),
+                      "Threshold of the soil's kinetic energy for rest, as a fraction of the impact energy "
+                      "W. Unit: dimensionless. Range: (0, 1).");
     prm.declare_entry("Rest hold time", text_of(defaults.rest_hold_time), Double(),
                       "How long the kinetic energy must stay below its threshold before the blow counts as "
-                      "over; longer than the rebound's half period. Unit: s. Range: (0, inf).");
+                      "over; longer than the penetrator's oscillation period on the soil. Unit: s. Range: (0, inf).");
     prm.declare_entry("Maximum blow duration", text_of(defaults.maximum_blow_duration), Double(),
                       "Simulated time after which a blow that has not come to rest stops the run with an "
                       "error (the blows done are kept). Unit: s. Range: (0, inf).");
@@ -61,7 +57,7 @@ namespace penetrator::impact
     prm.enter_subsection("Blow sequence");
     run_finite_element_model = prm.get_bool("Run finite-element model");
     rest_kinetic_energy_fraction = prm.get_double("Rest kinetic energy fraction");
-    rest_acceleration_fraction = prm.get_double("Rest acceleration fraction");
+    rest_velocity = prm.get_double("Rest velocity");
     rest_hold_time = prm.get_double("Rest hold time");
     maximum_blow_duration = prm.get_double("Maximum blow duration");
     frames_per_blow = prm.get_integer("Frames per blow");
@@ -69,8 +65,7 @@ namespace penetrator::impact
     prm.leave_subsection();
     check_parameter_range(s + "Rest kinetic energy fraction", rest_kinetic_energy_fraction, "",
                           {0.0, false, 1.0, false});
-    check_parameter_range(s + "Rest acceleration fraction", rest_acceleration_fraction, "",
-                          {0.0, false, 1.0, false});
+    check_parameter_range(s + "Rest velocity", rest_velocity, "m/s", positive());
     check_parameter_range(s + "Rest hold time", rest_hold_time, "s", positive());
     check_parameter_range(s + "Maximum blow duration", maximum_blow_duration, "s", positive());
     check_parameter_range(s + "Sub-blow frame interval", sub_blow_frame_interval, "s", positive());

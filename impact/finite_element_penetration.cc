@@ -117,7 +117,6 @@ namespace penetrator::impact
     const auto &sequence = parameters.blow_sequence;
     const double reference_energy = parameters.impacts.impact_energy;
     const double rest_energy = sequence.rest_kinetic_energy_fraction * reference_energy;
-    const double rest_acceleration = sequence.rest_acceleration_fraction * parameters.gravity;
     const double start_depth = -contact->tip_height();
     const double start_time = soil->time();
     contact->update_penalty();
@@ -126,14 +125,19 @@ namespace penetrator::impact
     constexpr unsigned int steps_between_rest_tests = 10;
     unsigned int steps = 0, frames_written = 0;
     double peak_force = 0.0;
-    double quiet_since = -1.0, velocity_when_quiet = 0.0;
+    double quiet_since = -1.0;
+    double flight_time = 0.0;
     for (;;)
       {
         soil->advance();
         ++steps;
         const double force = contact->axial_contact_force();
         peak_force = std::max(peak_force, force);
-        const double time_in_blow = soil->time() - start_time;
+        // A rebounding penetrator flies clear of a soil at rest: its flight is
+        // exact without stepping the soil (PenetratorContact::fly_freely).
+        if (force == 0.0 && soil->energy_balance().kinetic < rest_energy)
+          flight_time += contact->fly_freely(sequence.maximum_blow_duration - (soil->time() - start_time) - flight_time);
+        const double time_in_blow = soil->time() - start_time + flight_time;
 
         if (frame_writer && frames_written + 1 < sequence.frames_per_blow &&
             time_in_blow >= (frames_written + 1) * sequence.sub_blow_frame_interval)
@@ -142,27 +146,19 @@ namespace penetrator::impact
             frame_writer(time_in_blow);
           }
 
-        if (steps % steps_between_rest_tests == 0)
+        // At rest: the penetrator slower than the rest velocity at every step
+        // of the hold time, and the soil's kinetic energy below its threshold
+        // (a global sum, so tested every few steps).
+        if (std::abs(contact->axial_velocity()) >= sequence.rest_velocity)
+          quiet_since = -1.0;
+        else if (steps % steps_between_rest_tests == 0)
           {
-            // The instantaneous contact force rattles with the penalty springs;
-            // the mean acceleration over the quiet window is the velocity
-            // change across it, and must be small against g for rest.
-            const double velocity = contact->axial_velocity();
-            if (kinetic_energy() >= rest_energy)
+            if (soil->energy_balance().kinetic >= rest_energy)
               quiet_since = -1.0;
             else if (quiet_since < 0.0)
-              {
-                quiet_since = time_in_blow;
-                velocity_when_quiet = velocity;
-              }
+              quiet_since = time_in_blow;
             else if (time_in_blow - quiet_since >= sequence.rest_hold_time)
-              {
-                const double window = time_in_blow - quiet_since;
-                if (std::abs(velocity - velocity_when_quiet) <= rest_acceleration * window)
-                  break;
-                quiet_since = time_in_blow;
-                velocity_when_quiet = velocity;
-              }
+              break;
           }
         if (time_in_blow > sequence.maximum_blow_duration)
           {
@@ -194,7 +190,7 @@ namespace penetrator::impact
     record.energy_residual = record.impact_energy + record.gravity_work -
                              (record.plastic_work + record.friction_work + record.absorbed +
                               record.elastic_energy_change + record.kinetic_energy_change);
-    record.simulated_time = soil->time() - start_time;
+    record.simulated_time = soil->time() - start_time + flight_time;
     record.steps = steps;
     record.min_scaled_jacobian = geometry::compute_mesh_quality(triangulation).min_scaled_jacobian;
     return record;

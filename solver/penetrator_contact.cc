@@ -1,5 +1,6 @@
 #include "solver/penetrator_contact.h"
 
+#include "geometry/axial_clearance.h"
 #include "geometry/parameter_check.h"
 #include "geometry/rigid_surface.h"
 
@@ -103,6 +104,8 @@ namespace penetrator::solver
     /// Per owned node, in the engine's callback order.
     std::vector<double> masses, normal_stiffness;
     std::vector<Tensor<1, dim>> tangential_force, previous_force;
+    /// Node positions of the last step, for fly_freely().
+    std::vector<Point<dim>> last_positions;
 
     Tensor<1, dim> force_on_body;
     unsigned int n_active = 0;
@@ -315,6 +318,7 @@ namespace penetrator::solver
     if (time_step < 0.0)
       throw std::logic_error("PenetratorContact: the engine's time went backwards");
 
+    m.last_positions = positions;
     const Tensor<1, dim> body_displacement = -m.state.position;
     if (time_step > 0.0)
       m.advance_body(time_step);
@@ -430,6 +434,49 @@ namespace penetrator::solver
 
   template struct RigidBody<2>;
   template struct RigidBody<3>;
+  template <int dim>
+  double PenetratorContact<dim>::fly_freely(const double maximum_time)
+  {
+    Implementation &m = *impl;
+    if constexpr (dim != 2)
+      return 0.0;
+    else
+      {
+        const bool axial_only = !m.body.free_directions[0] && m.body.free_directions[1];
+        if (!axial_only || m.force_on_body.norm() > 0.0 || !(maximum_time > 0.0))
+          return 0.0;
+        // Downward clearance of the nearest node below the body's lower surface.
+        double clearance = std::numeric_limits<double>::infinity();
+        for (const Point<2> &x : m.last_positions)
+          clearance = std::min(clearance, geometry::downward_axial_clearance(
+                                              m.surface.mesh(), Point<2>(x[0], x[1] - m.state.position[1])));
+        clearance = dealii::Utilities::MPI::min(clearance, m.communicator);
+
+        // The velocity at the last step's time from its half-step value, and
+        // the time at which z(t) = z0 + v0 t - g t^2 / 2 has gone down by the clearance.
+        const double g = m.body.gravity;
+        const double a = m.state.acceleration[1];
+        const double v0 = m.state.velocity[1] + 0.5 * m.state.previous_time_step * a;
+        if (g == 0.0 && v0 >= 0.0)
+          return 0.0; // at rest or leaving for good: nothing to skip
+        double flight = maximum_time;
+        if (std::isfinite(clearance))
+          {
+            if (g > 0.0)
+              flight = std::min(flight, (v0 + std::sqrt(v0 * v0 + 2.0 * g * clearance)) / g);
+            else if (v0 < 0.0)
+              flight = std::min(flight, clearance / -v0);
+          }
+        const double drop = v0 * flight - 0.5 * g * flight * flight;
+        const double v1 = v0 - g * flight;
+        m.state.position[1] += drop;
+        // Back to a half-step velocity, so that the next step continues the path.
+        m.state.velocity[1] = v1 - 0.5 * m.state.previous_time_step * a;
+        m.body_energies.body_gravity_work -= m.body.mass * g * drop;
+        return flight;
+      }
+  }
+
   template class PenetratorContact<2>;
   template class PenetratorContact<3>;
 } // namespace penetrator::solver

@@ -171,6 +171,22 @@ namespace penetrator::solver
      */
     void set_body_velocity(const dealii::Tensor<1, dim> &velocity);
 
+    /**
+     * Free flight: if nothing touches the penetrator (no contact force on it
+     * at the last step), moves it along its exact ballistic path under its
+     * weight, without stepping the soil, up to the moment its lower surface
+     * reaches the first soil node (in the nodes' positions of the last step)
+     * or for @p maximum_time (s), whichever comes first, and returns the
+     * flight time (s); 0 when it touches something. For the rebound of a
+     * blow, whose flight would otherwise cost tens of thousands of steps of
+     * a soil at rest: the caller must judge the soil quiet enough for its
+     * remaining motion to be left out over the flight. The body's energy
+     * terms stay exact (kinetic plus potential energy are conserved along
+     * the path). Axisymmetric (dim = 2) bodies moving along the axis only;
+     * returns 0 otherwise. Collective.
+     */
+    double fly_freely(double maximum_time);
+
     /// Axial position of the tip in the soil frame, m.
     double tip_height() const;
     /// Axial half-step velocity of the body, m/s (positive up).
