@@ -55,7 +55,8 @@ namespace penetrator::solver
     range << "(0, " << largest
           << "] (1 / f^2 - 1 for Time stepping/CFL safety factor f = " << cfl_safety_factor
           << "; a larger penalty makes the time step unstable)";
-    geometry::require_in_range(penalty_factor > 0.0 && penalty_factor <= largest, "Contact/Penalty factor",
-                               penalty_factor, "", range.str());
+    // The bound itself, as a user computes it, may differ from ours in the last digit.
+    geometry::require_in_range(penalty_factor > 0.0 && penalty_factor <= largest * (1.0 + 1e-12),
+                               "Contact/Penalty factor", penalty_factor, "", range.str());
   }
 } // namespace penetrator::solver

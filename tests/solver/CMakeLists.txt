@@ -29,3 +29,6 @@ add_gtest(test_mesh_checks SOURCES test_mesh_checks.cc DEPENDS solver solver_tes
 add_gtest(test_atomic_file SOURCES test_atomic_file.cc DEPENDS solver GTest::gtest_main LABELS unit)
 add_gtest(test_energy_audit_variable_step SOURCES test_energy_audit_variable_step.cc DEPENDS solver solver_test_main LABELS unit)
 add_gtest(test_inverted_element_mpi SOURCES test_inverted_element_mpi.cc DEPENDS solver solver_test_main LABELS unit MPI_RANKS 2 TIMEOUT 60)
+add_gtest(test_contact_sliding_block SOURCES test_contact_sliding_block.cc DEPENDS solver solver_test_main LABELS unit)
+add_gtest(test_contact_energy SOURCES test_contact_energy.cc DEPENDS solver solver_test_main LABELS unit)
+add_gtest(test_contact_refusals SOURCES test_contact_refusals.cc DEPENDS solver solver_test_main LABELS unit)

@@ -1,0 +1,91 @@
+// Energy audits of the contact on a short impact of the reference penetrator
+// (axisymmetric, Mohr-Coulomb regolith, guide rod, friction, weight).
+
+#include "geometry/rigid_surface.h"
+#include "geometry/soil_mesh.h"
+#include "solver/explicit_dynamics.h"
+#include "solver/penetrator_contact.h"
+#include "tests/solver/test_contact_support.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <deal.II/grid/tria.h>
+#include <gtest/gtest.h>
+#include <vector>
+
+namespace
+{
+  using namespace dealii;
+  using namespace penetrator;
+  using namespace penetrator::solver;
+  namespace impact = penetrator::solver::testing::nose_impact;
+} // namespace
+
+// Oracle: conservation of energy, three ways.
+// - The body: its kinetic estimate against the work on it (contact and
+//   weight) and the step-change term; the same algebra as the engine's, exact
+//   up to round-off (1e-12 of the impact energy).
+// - The contact: work on the soil + work on the body + stored springs +
+//   friction = 0. In a step in contact with a fixed normal, the trapezoidal
+//   work is exactly minus the change of spring energy plus the trapezoidal
+//   work on the slip, which is how friction is booked. What remains are the
+//   steps in which a node enters or leaves contact (the trapezoid counts the
+//   force over the whole step), signed and largely cancelling, and the
+//   turning of the normal on the curved nose. Measured: 1.8e-5 of the
+//   impact energy; tolerance 5e-5. Booking friction with the end-of-step
+//   force instead (|f_t| |slip|, inconsistent with the trapezoid) gives
+//   1.4e-4 and fails, as does any friction term left out (0.14).
+// - The whole: kinetic of soil and body + internal work + absorbed +
+//   friction + stored = initial kinetic + blows + gravity work + supports'
+//   work (+ the step-change terms): the engine's audit closes to round-off on
+//   its own, so the total carries the contact's 5e-5.
+TEST(ContactEnergy, ImpactAuditsClose)
+{
+  Triangulation<2> mesh;
+  geometry::create_triangulation(impact::soil_mesh(), mesh);
+  const ExplicitDynamicsParameters parameters = impact::engine_parameters();
+  const materials::MohrCoulombParameters soil;
+  ExplicitDynamics<2> engine(mesh, parameters, soil);
+  engine.set_geostatic_stress(1.0 - std::sin(soil.friction_angle));
+  const geometry::PenetratorBoundaryMesh<2> meridian =
+      geometry::mesh_penetrator_meridian(impact::shape(), 0.001);
+  const geometry::RigidSurface<2> surface(meridian);
+  const ContactParameters contact_parameters;
+  const double speed = 2.0;
+  PenetratorContact<2> contact(engine, MPI_COMM_SELF, surface, 0.002, contact_parameters,
+                               impact::interface_friction_angle, parameters.cfl_safety_factor,
+                               impact::penetrator(), impact::start(meridian, speed));
+
+  unsigned int largest_active = 0;
+  while (engine.time() < 3e-3)
+    {
+      engine.advance();
+      largest_active = std::max(largest_active, contact.n_active_contact_nodes());
+    }
+  const ContactEnergies e = contact.energies();
+  const EnergyBalance soil_energy = engine.energy_balance();
+  const double input = e.body_kinetic_input;
+  std::printf("%u steps, tip at %.3f mm, v = %.3f m/s, %u nodes in contact at most, force %.1f N\n",
+              engine.step_number(), contact.tip_height() * 1e3, contact.axial_velocity(), largest_active,
+              contact.axial_contact_force());
+  std::printf("input %.5f J: friction %.5f, stored %.2e, on soil %.5f, on body %.5f, gravity (body) %.2e; "
+              "plastic %.5f, absorbed %.5f\n",
+              input, e.friction_dissipation, e.stored_penalty_energy, e.work_on_soil, e.work_on_body,
+              e.body_gravity_work, soil_energy.plastic_dissipation, soil_energy.absorbed);
+  const double supports_work = soil_energy.external_work - e.work_on_soil;
+  const double total = soil_energy.kinetic + e.body_kinetic + soil_energy.internal_work +
+                       soil_energy.absorbed + e.friction_dissipation + e.stored_penalty_energy -
+                       soil_energy.initial_kinetic - e.body_kinetic_input - soil_energy.gravity_work -
+                       e.body_gravity_work - supports_work - soil_energy.step_change_energy -
+                       e.body_step_change_energy;
+  std::printf("residuals: body %.2e, contact %.2e, engine %.2e, total %.2e J\n", e.body_residual(),
+              e.contact_residual(), soil_energy.residual(), total);
+
+  // The impact must have done something for the audits to mean anything.
+  ASSERT_GT(e.friction_dissipation, 0.01 * input);
+  ASSERT_GT(soil_energy.plastic_dissipation, 0.01 * input);
+  EXPECT_LT(std::abs(e.body_residual()), 1e-12 * input);
+  EXPECT_LT(std::abs(e.contact_residual()), 5e-5 * input);
+  EXPECT_LT(std::abs(total), 5e-5 * input);
+}
