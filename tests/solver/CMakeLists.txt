@@ -32,3 +32,4 @@ add_gtest(test_inverted_element_mpi SOURCES test_inverted_element_mpi.cc DEPENDS
 add_gtest(test_contact_sliding_block SOURCES test_contact_sliding_block.cc DEPENDS solver solver_test_main LABELS unit)
 add_gtest(test_contact_energy SOURCES test_contact_energy.cc DEPENDS solver solver_test_main LABELS unit)
 add_gtest(test_contact_refusals SOURCES test_contact_refusals.cc DEPENDS solver solver_test_main LABELS unit)
+add_gtest(test_contact_mpi SOURCES test_contact_mpi.cc DEPENDS solver solver_test_main LABELS unit MPI_RANKS 2 TIMEOUT 120)
