@@ -15,3 +15,10 @@ add_project_executable(benchmark_explicit_dynamics
   DEPENDS
     solver)
 set_target_properties(benchmark_explicit_dynamics PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+add_project_executable(benchmark_penetrator_contact
+  SOURCES
+    benchmark_penetrator_contact.cc
+  DEPENDS
+    solver)
+set_target_properties(benchmark_penetrator_contact PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -33,3 +33,4 @@ add_gtest(test_contact_sliding_block SOURCES test_contact_sliding_block.cc DEPEN
 add_gtest(test_contact_energy SOURCES test_contact_energy.cc DEPENDS solver solver_test_main LABELS unit)
 add_gtest(test_contact_refusals SOURCES test_contact_refusals.cc DEPENDS solver solver_test_main LABELS unit)
 add_gtest(test_contact_mpi SOURCES test_contact_mpi.cc DEPENDS solver solver_test_main LABELS unit MPI_RANKS 2 TIMEOUT 120)
+add_gtest(test_contact_flat_punch SOURCES test_contact_flat_punch.cc DEPENDS solver solver_test_main LABELS integration)
