@@ -44,18 +44,9 @@ TEST(ContactEnergy, ImpactAuditsClose)
 {
   Triangulation<2> mesh;
   geometry::create_triangulation(impact::soil_mesh(), mesh);
-  const ExplicitDynamicsParameters parameters = impact::engine_parameters();
-  const materials::MohrCoulombParameters soil;
-  ExplicitDynamics<2> engine(mesh, parameters, soil);
-  engine.set_geostatic_stress(1.0 - std::sin(soil.friction_angle));
-  const geometry::PenetratorBoundaryMesh<2> meridian =
-      geometry::mesh_penetrator_meridian(impact::shape(), 0.001);
-  const geometry::RigidSurface<2> surface(meridian);
-  const ContactParameters contact_parameters;
-  const double speed = 2.0;
-  PenetratorContact<2> contact(engine, MPI_COMM_SELF, surface, 0.002, contact_parameters,
-                               impact::interface_friction_angle, parameters.cfl_safety_factor,
-                               impact::penetrator(), impact::start(meridian, speed));
+  impact::Setup setup(mesh, MPI_COMM_SELF, 2.0);
+  ExplicitDynamics<2> &engine = setup.engine;
+  const PenetratorContact<2> &contact = setup.contact;
 
   unsigned int largest_active = 0;
   while (engine.time() < 3e-3)

@@ -32,16 +32,9 @@ namespace
 
   Trajectory run(const Triangulation<2> &mesh, const MPI_Comm communicator)
   {
-    const ExplicitDynamicsParameters parameters = impact::engine_parameters();
-    const materials::MohrCoulombParameters soil;
-    ExplicitDynamics<2> engine(mesh, parameters, soil);
-    engine.set_geostatic_stress(1.0 - std::sin(soil.friction_angle));
-    const geometry::PenetratorBoundaryMesh<2> meridian =
-        geometry::mesh_penetrator_meridian(impact::shape(), 0.001);
-    const geometry::RigidSurface<2> surface(meridian);
-    PenetratorContact<2> contact(engine, communicator, surface, 0.002, ContactParameters(),
-                                 impact::interface_friction_angle, parameters.cfl_safety_factor,
-                                 impact::penetrator(), impact::start(meridian, 4.0));
+    impact::Setup setup(mesh, communicator, 4.0);
+    ExplicitDynamics<2> &engine = setup.engine;
+    PenetratorContact<2> &contact = setup.contact;
     bool touched_here = false;
     engine.set_nodal_force_callback([&](const double time, const std::vector<Point<2>> &positions,
                                         const std::vector<Tensor<1, 2>> &velocities,

@@ -106,15 +106,8 @@ TEST(ContactRefusals, PenetratorStartingInsideTheSoil)
 {
   Triangulation<2> mesh;
   geometry::create_triangulation(impact::soil_mesh(), mesh);
-  const ExplicitDynamicsParameters parameters = impact::engine_parameters();
-  ExplicitDynamics<2> engine(mesh, parameters, materials::MohrCoulombParameters());
-  const geometry::RigidSurface<2> surface(geometry::mesh_penetrator_meridian(impact::shape(), 0.001));
-  RigidBodyState<2> deep;
-  deep.position[1] = -0.03;
-  PenetratorContact<2> contact(engine, MPI_COMM_SELF, surface, 0.002, ContactParameters(),
-                               impact::interface_friction_angle, parameters.cfl_safety_factor,
-                               impact::penetrator(), deep);
-  const std::string message = refusal([&] { engine.advance(); });
+  impact::Setup deep(mesh, MPI_COMM_SELF, 0.0, -0.03);
+  const std::string message = refusal([&] { deep.engine.advance(); });
   const std::string start = "the penetrator starts inside the soil beyond the guide rod: ";
   ASSERT_EQ(message.rfind(start, 0), 0u) << message;
   const unsigned int n_inside = std::stoul(message.substr(start.size()));
@@ -129,13 +122,6 @@ TEST(ContactRefusals, NoseTouchingTheSurfaceStarts)
 {
   Triangulation<2> mesh;
   geometry::create_triangulation(impact::soil_mesh(), mesh);
-  const ExplicitDynamicsParameters parameters = impact::engine_parameters();
-  ExplicitDynamics<2> engine(mesh, parameters, materials::MohrCoulombParameters());
-  const geometry::PenetratorBoundaryMesh<2> meridian =
-      geometry::mesh_penetrator_meridian(impact::shape(), 0.001);
-  const geometry::RigidSurface<2> surface(meridian);
-  PenetratorContact<2> contact(engine, MPI_COMM_SELF, surface, 0.002, ContactParameters(),
-                               impact::interface_friction_angle, parameters.cfl_safety_factor,
-                               impact::penetrator(), impact::start(meridian, 0.0));
-  EXPECT_NO_THROW(engine.advance());
+  impact::Setup touching(mesh, MPI_COMM_SELF, 0.0);
+  EXPECT_NO_THROW(touching.engine.advance());
 }

@@ -26,39 +26,57 @@ namespace
   constexpr double block_half_width = 0.045, block_height = 0.03;
   constexpr unsigned int bottom_id = 4; // colorized hyper-rectangle: z = min
 
-  /// Soil [-0.1, 0.1]^2 x [-0.02, 0] m, 10 mm cells, bottom fixed.
-  void make_soil_layer(Triangulation<3> &mesh)
-  {
-    GridGenerator::subdivided_hyper_rectangle(mesh, {20, 20, 2}, Point<3>(-0.1, -0.1, -0.02),
-                                              Point<3>(0.1, 0.1, 0.0), true);
-  }
-
   ExplicitDynamicsParameters layer_parameters()
   {
     ExplicitDynamicsParameters parameters = support::undamped_parameters();
     parameters.fixed_boundary_ids = {bottom_id};
+    // Waves the sliding sends along the layer leave it instead of ringing.
     parameters.absorbing_boundary_ids = {0, 1, 2, 3};
     return parameters;
   }
 
-  RigidBody<3> free_block(const double gravity_on_block)
+  /// Soil [-0.07, 0.09] x [-0.07, 0.07] x [-0.02, 0] m in 10 mm cells: 25 mm around the block, more ahead.
+  struct SoilLayer
   {
-    RigidBody<3> block;
-    block.mass = block_mass;
-    block.gravity = gravity_on_block;
-    block.free_directions = {{true, true, true}};
-    return block;
-  }
+    SoilLayer()
+    {
+      GridGenerator::subdivided_hyper_rectangle(mesh, {16, 14, 2}, Point<3>(-0.07, -0.07, -0.02),
+                                                Point<3>(0.09, 0.07, 0.0), true);
+    }
+    Triangulation<3> mesh;
+  };
+
+  /// The soil layer, bottom fixed, and a block free in every direction on it.
+  struct BlockOnLayer
+  {
+    BlockOnLayer(const ContactParameters &contact_parameters, const double delta,
+                 const double gravity_on_block, const RigidBodyState<3> &start)
+        : engine(layer.mesh, parameters, support::elastic_soil())
+        , surface(support::box_surface(block_half_width, block_half_width, block_height))
+        , contact(engine, MPI_COMM_SELF, surface, 0.0, contact_parameters, delta,
+                  parameters.cfl_safety_factor, free_block(gravity_on_block), start)
+    {
+    }
+
+    static RigidBody<3> free_block(const double gravity_on_block)
+    {
+      RigidBody<3> block;
+      block.mass = block_mass;
+      block.gravity = gravity_on_block;
+      block.free_directions = {{true, true, true}};
+      return block;
+    }
+
+    const ExplicitDynamicsParameters parameters = layer_parameters();
+    const SoilLayer layer;
+    ExplicitDynamics<3> engine;
+    const geometry::RigidSurface<3> surface;
+    PenetratorContact<3> contact;
+  };
 
   /// Final x position of a block launched along x at `speed` on soil with interface friction angle `delta`.
   double sliding_distance(const double delta, const double speed, const double duration)
   {
-    Triangulation<3> mesh;
-    make_soil_layer(mesh);
-    const ExplicitDynamicsParameters parameters = layer_parameters();
-    ExplicitDynamics<3> engine(mesh, parameters, support::elastic_soil());
-    const geometry::RigidSurface<3> surface(
-        support::box_surface(block_half_width, block_half_width, block_height));
     RigidBodyState<3> start;
     start.velocity[0] = speed;
     start.acceleration[2] = -gravity;
@@ -68,8 +86,9 @@ namespace
     // too far, 9 % at 20 deg, with friction lost in the gaps).
     ContactParameters soft;
     soft.penalty_factor = 0.005;
-    PenetratorContact<3> contact(engine, MPI_COMM_SELF, surface, 0.0, soft, delta,
-                                 parameters.cfl_safety_factor, free_block(gravity), start);
+    BlockOnLayer run(soft, delta, gravity, start);
+    ExplicitDynamics<3> &engine = run.engine;
+    const PenetratorContact<3> &contact = run.contact;
     while (engine.time() < duration)
       engine.advance();
     std::printf("delta %.0f deg: %u steps, slid %.4f mm, still moving at %.2e m/s\n", delta * 180.0 / M_PI,
@@ -112,16 +131,11 @@ TEST(ContactSlidingBlock, StopsAfterCoulombDistance)
 // the bottom face (measured here from the node positions) it must be zero.
 TEST(ContactSlidingBlock, ActionEqualsReactionAndNoTension)
 {
-  Triangulation<3> mesh;
-  make_soil_layer(mesh);
-  const ExplicitDynamicsParameters parameters = layer_parameters();
-  ExplicitDynamics<3> engine(mesh, parameters, support::elastic_soil());
-  const geometry::RigidSurface<3> surface(
-      support::box_surface(block_half_width, block_half_width, block_height));
   RigidBodyState<3> start;
   start.velocity = Tensor<1, 3>({0.05, 0.0, -0.05});
-  PenetratorContact<3> contact(engine, MPI_COMM_SELF, surface, 0.0, ContactParameters(), 20.0 * M_PI / 180.0,
-                               parameters.cfl_safety_factor, free_block(0.0), start);
+  BlockOnLayer run(ContactParameters(), 20.0 * M_PI / 180.0, 0.0, start);
+  ExplicitDynamics<3> &engine = run.engine;
+  PenetratorContact<3> &contact = run.contact;
 
   Tensor<1, 3> force_on_soil;
   double highest_node = 0.0;

@@ -1,15 +1,19 @@
 #pragma once
 
 #include "geometry/penetrator_surface_mesh.h"
+#include "geometry/rigid_surface.h"
 #include "geometry/soil_domain.h"
 #include "geometry/soil_mesh.h"
 #include "materials/mohr_coulomb_parameters.h"
 #include "solver/contact_parameters.h"
+#include "solver/explicit_dynamics.h"
 #include "solver/explicit_dynamics_parameters.h"
 #include "solver/penetrator_contact.h"
 
 #include <cmath>
 #include <deal.II/base/point.h>
+#include <deal.II/grid/tria.h>
+#include <optional>
 
 namespace penetrator::solver::testing
 {
@@ -60,6 +64,7 @@ namespace penetrator::solver::testing
     constexpr double gravity = 9.81;
     constexpr double penetrator_mass = 0.42;
     constexpr double interface_friction_angle = 30.0 * M_PI / 180.0;
+    constexpr double guide_rod_radius = 0.002;
 
     inline geometry::PenetratorShape shape()
     {
@@ -71,7 +76,7 @@ namespace penetrator::solver::testing
       geometry::SoilDomain domain;
       domain.outer_radius = 0.1;
       domain.depth = 0.15;
-      domain.guide_rod_radius = 0.002;
+      domain.guide_rod_radius = guide_rod_radius;
       geometry::SoilMeshParameters sizes;
       sizes.size_near_axis = 0.0025;
       sizes.size_far_away = 0.01;
@@ -114,14 +119,41 @@ namespace penetrator::solver::testing
       return 0.0;
     }
 
-    /// The nose meeting the soil at the rod, given `speed` downwards.
-    inline RigidBodyState<2> start(const geometry::PenetratorBoundaryMesh<2> &meridian, const double speed)
+    /**
+     * The engine (geostatic start), the penetrator surface and the contact of
+     * the case on `mesh`, the penetrator moving down at `speed` from
+     * `tip_height`, by default the height at which the nose meets the soil at the rod.
+     */
+    struct Setup
     {
-      RigidBodyState<2> state;
-      state.position[1] = -nose_height_at(meridian, 0.002);
-      state.velocity[1] = -speed;
-      state.acceleration[1] = -gravity;
-      return state;
-    }
+      Setup(const dealii::Triangulation<2> &mesh, MPI_Comm communicator, const double speed,
+            const std::optional<double> tip_height = std::nullopt)
+          : engine(mesh, parameters, soil)
+          , meridian(geometry::mesh_penetrator_meridian(shape(), 0.001))
+          , surface(meridian)
+          , contact(engine, communicator, surface, guide_rod_radius, ContactParameters(),
+                    interface_friction_angle, parameters.cfl_safety_factor, penetrator(),
+                    start(speed, tip_height))
+      {
+        engine.set_geostatic_stress(1.0 - std::sin(soil.friction_angle));
+        contact.update_penalty();
+      }
+
+      RigidBodyState<2> start(const double speed, const std::optional<double> tip_height) const
+      {
+        RigidBodyState<2> state;
+        state.position[1] = tip_height ? *tip_height : -nose_height_at(meridian, guide_rod_radius);
+        state.velocity[1] = -speed;
+        state.acceleration[1] = -gravity;
+        return state;
+      }
+
+      const ExplicitDynamicsParameters parameters = engine_parameters();
+      const materials::MohrCoulombParameters soil;
+      ExplicitDynamics<2> engine;
+      const geometry::PenetratorBoundaryMesh<2> meridian;
+      const geometry::RigidSurface<2> surface;
+      PenetratorContact<2> contact;
+    };
   } // namespace nose_impact
 } // namespace penetrator::solver::testing
