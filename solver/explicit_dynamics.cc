@@ -207,9 +207,14 @@ namespace penetrator::solver
     std::vector<unsigned int> absorbing_nodes;
     std::vector<Tensor<2, dim>> absorbing_damping;
 
-    std::vector<unsigned int> driven_dofs;
-    std::function<double(double)> drive_velocity;
-    double drive_reaction = 0.0;
+    /// Nodes driven at a prescribed velocity in one component (a rigid punch).
+    struct Drive
+    {
+      std::vector<unsigned int> dofs;
+      std::function<double(double)> velocity;
+      double reaction = 0.0; ///< N, summed over all ranks
+    };
+    std::array<Drive, dim> drives; ///< by component; without dofs a drive is idle
 
     std::vector<std::pair<std::vector<FacePoint>, TractionFunction>> tractions;
     NodalForceCallback nodal_force_callback;
@@ -711,21 +716,23 @@ namespace penetrator::solver
   {
     // The drive supplies whatever force moves its nodes as prescribed; it enters
     // as an external force on them.
-    double reaction = 0.0;
-    for (const unsigned int i : driven_dofs)
-      {
-        const double dv =
-            drive_velocity(current_time + 0.5 * time_step) - drive_velocity(current_time - 0.5 * time_step);
-        const double driven_acceleration = time_step > 0.0 ? dv / time_step : 0.0;
-        const double force = mass[i] * driven_acceleration + internal_force.local_element(i) -
-                             external_force.local_element(i) - support_force[i] - gravity_force[i];
-        external_force.local_element(i) += force;
-        reaction += force;
-      }
+    std::array<double, dim> reaction = {};
+    for (unsigned int component = 0; component < dim; ++component)
+      for (const unsigned int i : drives[component].dofs)
+        {
+          const auto &drive_velocity = drives[component].velocity;
+          const double dv =
+              drive_velocity(current_time + 0.5 * time_step) - drive_velocity(current_time - 0.5 * time_step);
+          const double driven_acceleration = time_step > 0.0 ? dv / time_step : 0.0;
+          const double force = mass[i] * driven_acceleration + internal_force.local_element(i) -
+                               external_force.local_element(i) - support_force[i] - gravity_force[i];
+          external_force.local_element(i) += force;
+          reaction[component] += force;
+        }
 
-    // internal, external, gravity, absorbed, kinetic, elastic, plastic, drive
-    // reaction, step change: one reduction per step for all of them.
-    std::array<double, 9> sums = {};
+    // internal, external, gravity, absorbed, kinetic, elastic, plastic, step
+    // change, drive reactions: one reduction per step for all of them.
+    std::array<double, 8 + dim> sums = {};
     for (unsigned int i = 0; i < n_owned_dofs; ++i)
       {
         const double v = velocity.local_element(i);
@@ -752,10 +759,10 @@ namespace penetrator::solver
     pending_absorbed_energy = 0.0;
     sums[5] = local_elastic_energy;
     sums[6] = local_plastic_work;
-    sums[7] = reaction;
-    sums[8] = pending_step_change_energy;
+    sums[7] = pending_step_change_energy;
     pending_step_change_energy = 0.0;
-    std::array<double, 9> totals;
+    std::copy(reaction.begin(), reaction.end(), sums.begin() + 8);
+    std::array<double, 8 + dim> totals;
     MPI_Allreduce(sums.data(), totals.data(), sums.size(), MPI_DOUBLE, MPI_SUM, communicator);
     energy.internal_work += totals[0];
     energy.external_work += totals[1];
@@ -764,8 +771,9 @@ namespace penetrator::solver
     energy.kinetic = totals[4];
     energy.elastic_energy_change = totals[5] - initial_elastic_energy;
     energy.plastic_dissipation += totals[6];
-    drive_reaction = totals[7];
-    energy.step_change_energy += totals[8];
+    energy.step_change_energy += totals[7];
+    for (unsigned int component = 0; component < dim; ++component)
+      drives[component].reaction = totals[8 + component];
   }
 
   template <int dim>
@@ -921,27 +929,29 @@ namespace penetrator::solver
   {
     Implementation &m = *impl;
     AssertThrow(component < dim, ExcIndexRange(component, 0, dim));
-    for (const unsigned int i : m.driven_dofs)
+    auto &drive = m.drives[component];
+    for (const unsigned int i : drive.dofs)
       m.constrained[i] = 0;
-    m.driven_dofs.clear();
-    m.drive_velocity = velocity;
+    drive.dofs.clear();
+    drive.velocity = velocity;
     for (const auto &dofs : m.node_dofs)
       {
         Point<dim> p;
         for (unsigned int d = 0; d < dim; ++d)
           p[d] = m.reference_position.local_element(dofs[d]);
         if (select(p) && !m.constrained[dofs[component]])
-          m.driven_dofs.push_back(dofs[component]);
+          drive.dofs.push_back(dofs[component]);
       }
     // Driven dofs take no acceleration from the forces; advance() sets their velocity.
-    for (const unsigned int i : m.driven_dofs)
+    for (const unsigned int i : drive.dofs)
       m.constrained[i] = 1;
   }
 
   template <int dim>
-  double ExplicitDynamics<dim>::drive_reaction() const
+  double ExplicitDynamics<dim>::drive_reaction(const unsigned int component) const
   {
-    return impl->drive_reaction;
+    AssertThrow(component < dim, ExcIndexRange(component, 0, dim));
+    return impl->drives[component].reaction;
   }
 
   template <int dim>
@@ -978,9 +988,10 @@ namespace penetrator::solver
       for (unsigned int i = 0; i < m.n_owned_dofs; ++i)
         if (!m.constrained[i])
           step_change += factor * m.mass[i] * m.acceleration[i] * m.acceleration[i];
-      for (const unsigned int i : m.driven_dofs)
-        if (!m.constrained[i])
-          step_change -= factor * m.mass[i] * m.acceleration[i] * m.acceleration[i];
+      for (const auto &drive : m.drives)
+        for (const unsigned int i : drive.dofs)
+          if (!m.constrained[i])
+            step_change -= factor * m.mass[i] * m.acceleration[i] * m.acceleration[i];
       m.pending_step_change_energy += step_change;
     }
     m.update_absorbing_velocities(velocity_step);
@@ -992,8 +1003,9 @@ namespace penetrator::solver
     for (unsigned int a = 0; a < m.absorbing_nodes.size(); ++a)
       for (unsigned int d = 0; d < dim; ++d)
         m.velocity.local_element(m.node_dofs[m.absorbing_nodes[a]][d]) = m.absorbing_velocity[a][d];
-    for (const unsigned int i : m.driven_dofs)
-      m.velocity.local_element(i) = m.drive_velocity(m.current_time + 0.5 * time_step);
+    for (const auto &drive : m.drives)
+      for (const unsigned int i : drive.dofs)
+        m.velocity.local_element(i) = drive.velocity(m.current_time + 0.5 * time_step);
     for (unsigned int i = 0; i < m.n_owned_dofs; ++i)
       m.displacement.local_element(i) += time_step * m.velocity.local_element(i);
     // Both exchanges in flight at once: one latency instead of two.

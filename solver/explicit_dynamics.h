@@ -91,12 +91,15 @@ namespace penetrator::solver
     /**
      * Drives component `component` of the nodes whose reference position
      * satisfies `select` with the velocity `velocity(t)` (m/s), e.g. a rigid
-     * punch. Replaces an earlier drive. The drive's work enters external_work.
+     * punch. Replaces an earlier drive of the same component; drives of
+     * different components coexist (a rough punch: axial velocity and zero
+     * radial velocity on the same nodes). The drive's work enters external_work.
      */
     void prescribe_velocity(const std::function<bool(const dealii::Point<dim> &)> &select,
                             unsigned int component, const std::function<double(double time)> &velocity);
-    /// Total force (N) the drive exerts on the soil in its component, inertia of the driven nodes included.
-    double drive_reaction() const;
+    /// Total force (N) the drive of `component` exerts on the soil in that component (0 if none),
+    /// inertia of the driven nodes included.
+    double drive_reaction(unsigned int component = dim - 1) const;
 
     /// Stable time step of the current configuration (s), safety factor included.
     double stable_time_step() const;
