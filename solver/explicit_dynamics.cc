@@ -527,6 +527,7 @@ namespace penetrator::solver
     const double rho0 = parameters.density;
     const double c_linear = parameters.linear_bulk_viscosity;
     const double c_quadratic = parameters.quadratic_bulk_viscosity;
+    const bool mean_dilatation = parameters.mean_dilatation;
     bool element_inverted = false;
     double smallest_step = std::numeric_limits<double>::max();
     double elastic = 0.0, plastic = 0.0;
@@ -544,6 +545,12 @@ namespace penetrator::solver
               du[v][d] = time_step * velocity.local_element(k);
             }
 
+        // The kinematics of every point come first: mean dilatation needs the
+        // cell's volume change before any point's material update.
+        double gradient[n_points][n_vertices][dim], increment[n_points][dim][dim] = {};
+        double volume[n_points], radius[n_points], length[n_points], hoop_increment[n_points],
+            volumetric_increment[n_points];
+        bool cell_inverted = false;
         for (unsigned int q = 0; q < n_points; ++q)
           {
             const unsigned int point = c * n_points + q;
@@ -561,7 +568,6 @@ namespace penetrator::solver
             const double det = invert<dim>(jacobian, inverse);
             point_position[point] = position;
 
-            double gradient[n_vertices][dim];
             double inverse_norm_squared = 0.0;
             for (unsigned int i = 0; i < dim; ++i)
               for (unsigned int j = 0; j < dim; ++j)
@@ -569,51 +575,22 @@ namespace penetrator::solver
             for (unsigned int v = 0; v < n_vertices; ++v)
               for (unsigned int i = 0; i < dim; ++i)
                 {
-                  gradient[v][i] = 0.0;
+                  gradient[q][v][i] = 0.0;
                   for (unsigned int j = 0; j < dim; ++j)
-                    gradient[v][i] += tables.gradient[q][v][j] * inverse[j][i];
+                    gradient[q][v][i] += tables.gradient[q][v][j] * inverse[j][i];
                 }
 
-            const double radius = axisymmetric ? position[0] : 1.0;
-            const double volume = det * tables.weight * (axisymmetric ? 2.0 * numbers::PI * radius : 1.0);
-            current_volume[point] = volume;
+            radius[q] = axisymmetric ? position[0] : 1.0;
+            volume[q] = det * tables.weight * (axisymmetric ? 2.0 * numbers::PI * radius[q] : 1.0);
+            current_volume[point] = volume[q];
             // Every rank must learn of it, so it travels with the time-step
             // reduction below instead of being thrown here on one rank.
             if (!(det > 0.0))
               {
-                element_inverted = true;
+                cell_inverted = true;
                 continue;
               }
 
-            // grad(du) on the new configuration
-            double increment[dim][dim] = {};
-            for (unsigned int v = 0; v < n_vertices; ++v)
-              for (unsigned int i = 0; i < dim; ++i)
-                for (unsigned int j = 0; j < dim; ++j)
-                  increment[i][j] += du[v][i] * gradient[v][j];
-            const double hoop_increment = axisymmetric ? du_at_point[0] / radius : 0.0;
-            double volumetric_increment = hoop_increment;
-            for (unsigned int i = 0; i < dim; ++i)
-              volumetric_increment += increment[i][i];
-
-            materials::MaterialPointState &state = states[point];
-            if (update_material)
-              {
-                // The material wants grad(du) on the midpoint configuration
-                // x - du/2; the forces use the end configuration.
-                Tensor<2, 3> end_increment;
-                for (unsigned int i = 0; i < dim; ++i)
-                  for (unsigned int j = 0; j < dim; ++j)
-                    end_increment[i][j] = increment[i][j];
-                if (axisymmetric)
-                  end_increment[2][2] = hoop_increment;
-                const Tensor<2, 3> midpoint_increment = materials::midpoint_gradient_from_end(end_increment);
-                plastic += material.update(midpoint_increment, state).plastic_dissipation * volume;
-              }
-            const SymmetricTensor<2, 3> &stress = state.stress;
-
-            const double density = rho0 * reference_volume[point] / volume;
-            const double wave_speed = std::sqrt(p_wave_modulus / density);
             // The stable step of Q1 with lumped mass is estimated from the
             // squared size of the strain-displacement operator at the point:
             // |J^{-1}|_F^2 (the in-plane gradients) plus, in axisymmetry, the
@@ -624,37 +601,103 @@ namespace penetrator::solver
             double operator_norm_squared = inverse_norm_squared;
             if (axisymmetric)
               for (unsigned int v = 0; v < n_vertices; ++v)
-                if (x[v][0] > 1e-6 * radius)
-                  operator_norm_squared += std::pow(tables.value[q][v] / radius, 2);
-            const double length = 1.0 / std::sqrt(operator_norm_squared);
-            double viscous_pressure = 0.0, viscous_speed = 0.0;
-            if (time_step > 0.0 && volumetric_increment < 0.0)
+                if (x[v][0] > 1e-6 * radius[q])
+                  operator_norm_squared += std::pow(tables.value[q][v] / radius[q], 2);
+            length[q] = 1.0 / std::sqrt(operator_norm_squared);
+
+            // grad(du) on the new configuration
+            for (unsigned int v = 0; v < n_vertices; ++v)
+              for (unsigned int i = 0; i < dim; ++i)
+                for (unsigned int j = 0; j < dim; ++j)
+                  increment[q][i][j] += du[v][i] * gradient[q][v][j];
+            hoop_increment[q] = axisymmetric ? du_at_point[0] / radius[q] : 0.0;
+            volumetric_increment[q] = hoop_increment[q];
+            for (unsigned int i = 0; i < dim; ++i)
+              volumetric_increment[q] += increment[q][i][i];
+          }
+        if (cell_inverted)
+          {
+            element_inverted = true;
+            continue;
+          }
+
+        // Mean dilatation (B-bar): every point takes the cell's volume-weighted
+        // mean volumetric increment, and the forces the cell's mean pressure,
+        // so that isochoric (Tresca-like) plastic flow does not lock Q1 with
+        // full integration. The two are each other's transpose, so the work
+        // of the forces is still the stress power the material sees.
+        double cell_volume = 0.0, mean_volumetric_increment = 0.0;
+        for (unsigned int q = 0; q < n_points; ++q)
+          {
+            cell_volume += volume[q];
+            mean_volumetric_increment += volumetric_increment[q] * volume[q];
+          }
+        mean_volumetric_increment /= cell_volume;
+
+        double mean_pressure = 0.0;
+        for (unsigned int q = 0; q < n_points; ++q)
+          {
+            materials::MaterialPointState &state = states[c * n_points + q];
+            if (update_material)
               {
-                const double rate = volumetric_increment / time_step;
-                viscous_pressure =
-                    density * length * (c_quadratic * length * rate * rate - c_linear * wave_speed * rate);
-                viscous_speed = c_linear * wave_speed - c_quadratic * length * rate;
+                // The material wants grad(du) on the midpoint configuration
+                // x - du/2; the forces use the end configuration.
+                Tensor<2, 3> end_increment;
+                for (unsigned int i = 0; i < dim; ++i)
+                  for (unsigned int j = 0; j < dim; ++j)
+                    end_increment[i][j] = increment[q][i][j];
+                if (axisymmetric)
+                  end_increment[2][2] = hoop_increment[q];
+                if (mean_dilatation)
+                  for (unsigned int i = 0; i < 3; ++i)
+                    end_increment[i][i] += (mean_volumetric_increment - volumetric_increment[q]) / 3.0;
+                const Tensor<2, 3> midpoint_increment = materials::midpoint_gradient_from_end(end_increment);
+                plastic += material.update(midpoint_increment, state).plastic_dissipation * volume[q];
+              }
+            mean_pressure += trace(state.stress) / 3.0 * volume[q];
+          }
+        mean_pressure /= cell_volume;
+
+        for (unsigned int q = 0; q < n_points; ++q)
+          {
+            const unsigned int point = c * n_points + q;
+            const SymmetricTensor<2, 3> &stress = states[point].stress;
+            const double mean = trace(stress) / 3.0;
+            const double volumetric = mean_dilatation ? mean_volumetric_increment : volumetric_increment[q];
+
+            const double density = rho0 * reference_volume[point] / volume[q];
+            const double wave_speed = std::sqrt(p_wave_modulus / density);
+            double viscous_pressure = 0.0, viscous_speed = 0.0;
+            if (time_step > 0.0 && volumetric < 0.0)
+              {
+                const double rate = volumetric / time_step;
+                viscous_pressure = density * length[q] *
+                                   (c_quadratic * length[q] * rate * rate - c_linear * wave_speed * rate);
+                viscous_speed = c_linear * wave_speed - c_quadratic * length[q] * rate;
               }
             smallest_step =
-                std::min(smallest_step, length / (viscous_speed + std::sqrt(viscous_speed * viscous_speed +
-                                                                            wave_speed * wave_speed)));
+                std::min(smallest_step, length[q] / (viscous_speed + std::sqrt(viscous_speed * viscous_speed +
+                                                                               wave_speed * wave_speed)));
 
+            // Isotropic part the forces add to the point's stress: the bulk
+            // viscosity, and with mean dilatation the cell's mean pressure in
+            // place of the point's own.
+            const double isotropic = (mean_dilatation ? mean_pressure - mean : 0.0) - viscous_pressure;
             for (unsigned int v = 0; v < n_vertices; ++v)
               for (unsigned int i = 0; i < dim; ++i)
                 {
-                  double traction = -viscous_pressure * gradient[v][i];
+                  double traction = isotropic * gradient[q][v][i];
                   for (unsigned int j = 0; j < dim; ++j)
-                    traction += stress[i][j] * gradient[v][j];
-                  force[v][i] += traction * volume;
+                    traction += stress[i][j] * gradient[q][v][j];
+                  force[v][i] += traction * volume[q];
                 }
             if (axisymmetric)
               for (unsigned int v = 0; v < n_vertices; ++v)
-                force[v][0] += (stress[2][2] - viscous_pressure) * tables.value[q][v] / radius * volume;
+                force[v][0] += (stress[2][2] + isotropic) * tables.value[q][v] / radius[q] * volume[q];
 
-            const double mean = trace(stress) / 3.0;
             const SymmetricTensor<2, 3> shear_part = deviator(stress);
-            elastic +=
-                0.5 * (mean * mean / bulk_modulus + shear_part * shear_part / (2.0 * shear_modulus)) * volume;
+            elastic += 0.5 * (mean * mean / bulk_modulus + shear_part * shear_part / (2.0 * shear_modulus)) *
+                       volume[q];
           }
 
         for (unsigned int v = 0; v < n_vertices; ++v)

@@ -23,6 +23,7 @@ namespace penetrator::solver
 
   void ExplicitDynamicsParameters::declare_parameters(dealii::ParameterHandler &prm)
   {
+    using dealii::Patterns::Bool;
     using dealii::Patterns::Double;
     using dealii::Patterns::Integer;
     using dealii::Patterns::List;
@@ -38,6 +39,13 @@ namespace penetrator::solver
     prm.declare_entry("Quadratic bulk viscosity", "1.5", Double(0.0),
                       "Coefficient of the bulk viscosity pressure quadratic in the volumetric strain rate; "
                       "dimensionless, >= 0 (0 switches it off).");
+    prm.declare_entry("Mean dilatation", "false", Bool(),
+                      "Whether every cell takes its volume-weighted mean volumetric strain increment and "
+                      "mean pressure at all its quadrature points (B-bar). Without it the Q1 elements lock "
+                      "in nearly isochoric plastic flow: the limit load of a circular punch on a Tresca "
+                      "soil comes out 47 % too high with cells of a/8 (3 % with mean dilatation). With it "
+                      "a geostatic stress drifts slightly (0.6 % of the overburden in the engine's "
+                      "geostatic test), since the forces see only the cells' mean pressures.");
     prm.leave_subsection();
 
     prm.enter_subsection("Boundary conditions");
@@ -58,6 +66,7 @@ namespace penetrator::solver
     cfl_safety_factor = prm.get_double("CFL safety factor");
     linear_bulk_viscosity = prm.get_double("Linear bulk viscosity");
     quadratic_bulk_viscosity = prm.get_double("Quadratic bulk viscosity");
+    mean_dilatation = prm.get_bool("Mean dilatation");
     prm.leave_subsection();
 
     prm.enter_subsection("Boundary conditions");

@@ -29,6 +29,15 @@ namespace penetrator::solver
     double linear_bulk_viscosity = 0.06;
     /// Quadratic bulk viscosity coefficient (dimensionless), spreads shocks over a few elements.
     double quadratic_bulk_viscosity = 1.5;
+    /**
+     * Mean dilatation (B-bar): each cell's volumetric strain increment and
+     * pressure are its volume-weighted means, so that nearly isochoric flow
+     * (plastic flow with small dilatancy) does not lock the Q1 elements.
+     * Off by default: the forces then see only the cells' mean pressures, so
+     * a geostatic stress (pressure linear within a cell) is no longer in
+     * exact discrete equilibrium with gravity.
+     */
+    bool mean_dilatation = false;
 
     /// Boundary ids on which every displacement component is zero.
     std::vector<dealii::types::boundary_id> fixed_boundary_ids;
