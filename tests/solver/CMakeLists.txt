@@ -14,10 +14,12 @@ add_gtest(test_explicit_dynamics_parameters SOURCES test_explicit_dynamics_param
   DEPENDS solver GTest::gtest_main LABELS unit)
 add_gtest(test_time_step_and_bulk_viscosity SOURCES test_time_step_and_bulk_viscosity.cc DEPENDS solver solver_test_main LABELS unit)
 add_gtest(test_nodal_force_callback SOURCES test_nodal_force_callback.cc DEPENDS solver solver_test_main LABELS unit)
+add_gtest(test_circular_punch_limit_load SOURCES test_circular_punch_limit_load.cc DEPENDS solver solver_test_main
+  LABELS integration TIMEOUT 600)
 
 # Long verification runs of the same executables (ctest -L study): their
 # DISABLED_Study* tests, skipped in the default runs.
-foreach(name test_p_wave_column)
+foreach(name test_p_wave_column test_circular_punch_limit_load)
   add_test(NAME ${name}_study
     COMMAND ${name} --gtest_also_run_disabled_tests --gtest_filter=*DISABLED_Study*)
   set_tests_properties(${name}_study PROPERTIES
