@@ -207,9 +207,14 @@ namespace penetrator::solver
     std::vector<unsigned int> absorbing_nodes;
     std::vector<Tensor<2, dim>> absorbing_damping;
 
-    std::vector<unsigned int> driven_dofs;
-    std::function<double(double)> drive_velocity;
-    double drive_reaction = 0.0;
+    /// Nodes driven at a prescribed velocity in one component (a rigid punch).
+    struct Drive
+    {
+      std::vector<unsigned int> dofs;
+      std::function<double(double)> velocity;
+      double reaction = 0.0; ///< N, summed over all ranks
+    };
+    std::array<Drive, dim> drives; ///< by component; without dofs a drive is idle
 
     std::vector<std::pair<std::vector<FacePoint>, TractionFunction>> tractions;
     NodalForceCallback nodal_force_callback;
@@ -522,6 +527,7 @@ namespace penetrator::solver
     const double rho0 = parameters.density;
     const double c_linear = parameters.linear_bulk_viscosity;
     const double c_quadratic = parameters.quadratic_bulk_viscosity;
+    const bool mean_dilatation = parameters.mean_dilatation;
     bool element_inverted = false;
     double smallest_step = std::numeric_limits<double>::max();
     double elastic = 0.0, plastic = 0.0;
@@ -539,6 +545,12 @@ namespace penetrator::solver
               du[v][d] = time_step * velocity.local_element(k);
             }
 
+        // The kinematics of every point come first: mean dilatation needs the
+        // cell's volume change before any point's material update.
+        double gradient[n_points][n_vertices][dim], increment[n_points][dim][dim] = {};
+        double volume[n_points], radius[n_points], length[n_points], hoop_increment[n_points],
+            volumetric_increment[n_points];
+        bool cell_inverted = false;
         for (unsigned int q = 0; q < n_points; ++q)
           {
             const unsigned int point = c * n_points + q;
@@ -556,7 +568,6 @@ namespace penetrator::solver
             const double det = invert<dim>(jacobian, inverse);
             point_position[point] = position;
 
-            double gradient[n_vertices][dim];
             double inverse_norm_squared = 0.0;
             for (unsigned int i = 0; i < dim; ++i)
               for (unsigned int j = 0; j < dim; ++j)
@@ -564,51 +575,22 @@ namespace penetrator::solver
             for (unsigned int v = 0; v < n_vertices; ++v)
               for (unsigned int i = 0; i < dim; ++i)
                 {
-                  gradient[v][i] = 0.0;
+                  gradient[q][v][i] = 0.0;
                   for (unsigned int j = 0; j < dim; ++j)
-                    gradient[v][i] += tables.gradient[q][v][j] * inverse[j][i];
+                    gradient[q][v][i] += tables.gradient[q][v][j] * inverse[j][i];
                 }
 
-            const double radius = axisymmetric ? position[0] : 1.0;
-            const double volume = det * tables.weight * (axisymmetric ? 2.0 * numbers::PI * radius : 1.0);
-            current_volume[point] = volume;
+            radius[q] = axisymmetric ? position[0] : 1.0;
+            volume[q] = det * tables.weight * (axisymmetric ? 2.0 * numbers::PI * radius[q] : 1.0);
+            current_volume[point] = volume[q];
             // Every rank must learn of it, so it travels with the time-step
             // reduction below instead of being thrown here on one rank.
             if (!(det > 0.0))
               {
-                element_inverted = true;
+                cell_inverted = true;
                 continue;
               }
 
-            // grad(du) on the new configuration
-            double increment[dim][dim] = {};
-            for (unsigned int v = 0; v < n_vertices; ++v)
-              for (unsigned int i = 0; i < dim; ++i)
-                for (unsigned int j = 0; j < dim; ++j)
-                  increment[i][j] += du[v][i] * gradient[v][j];
-            const double hoop_increment = axisymmetric ? du_at_point[0] / radius : 0.0;
-            double volumetric_increment = hoop_increment;
-            for (unsigned int i = 0; i < dim; ++i)
-              volumetric_increment += increment[i][i];
-
-            materials::MaterialPointState &state = states[point];
-            if (update_material)
-              {
-                // The material wants grad(du) on the midpoint configuration
-                // x - du/2; the forces use the end configuration.
-                Tensor<2, 3> end_increment;
-                for (unsigned int i = 0; i < dim; ++i)
-                  for (unsigned int j = 0; j < dim; ++j)
-                    end_increment[i][j] = increment[i][j];
-                if (axisymmetric)
-                  end_increment[2][2] = hoop_increment;
-                const Tensor<2, 3> midpoint_increment = materials::midpoint_gradient_from_end(end_increment);
-                plastic += material.update(midpoint_increment, state).plastic_dissipation * volume;
-              }
-            const SymmetricTensor<2, 3> &stress = state.stress;
-
-            const double density = rho0 * reference_volume[point] / volume;
-            const double wave_speed = std::sqrt(p_wave_modulus / density);
             // The stable step of Q1 with lumped mass is estimated from the
             // squared size of the strain-displacement operator at the point:
             // |J^{-1}|_F^2 (the in-plane gradients) plus, in axisymmetry, the
@@ -619,37 +601,103 @@ namespace penetrator::solver
             double operator_norm_squared = inverse_norm_squared;
             if (axisymmetric)
               for (unsigned int v = 0; v < n_vertices; ++v)
-                if (x[v][0] > 1e-6 * radius)
-                  operator_norm_squared += std::pow(tables.value[q][v] / radius, 2);
-            const double length = 1.0 / std::sqrt(operator_norm_squared);
-            double viscous_pressure = 0.0, viscous_speed = 0.0;
-            if (time_step > 0.0 && volumetric_increment < 0.0)
+                if (x[v][0] > 1e-6 * radius[q])
+                  operator_norm_squared += std::pow(tables.value[q][v] / radius[q], 2);
+            length[q] = 1.0 / std::sqrt(operator_norm_squared);
+
+            // grad(du) on the new configuration
+            for (unsigned int v = 0; v < n_vertices; ++v)
+              for (unsigned int i = 0; i < dim; ++i)
+                for (unsigned int j = 0; j < dim; ++j)
+                  increment[q][i][j] += du[v][i] * gradient[q][v][j];
+            hoop_increment[q] = axisymmetric ? du_at_point[0] / radius[q] : 0.0;
+            volumetric_increment[q] = hoop_increment[q];
+            for (unsigned int i = 0; i < dim; ++i)
+              volumetric_increment[q] += increment[q][i][i];
+          }
+        if (cell_inverted)
+          {
+            element_inverted = true;
+            continue;
+          }
+
+        // Mean dilatation (B-bar): every point takes the cell's volume-weighted
+        // mean volumetric increment, and the forces the cell's mean pressure,
+        // so that isochoric (Tresca-like) plastic flow does not lock Q1 with
+        // full integration. The two are each other's transpose, so the work
+        // of the forces is still the stress power the material sees.
+        double cell_volume = 0.0, mean_volumetric_increment = 0.0;
+        for (unsigned int q = 0; q < n_points; ++q)
+          {
+            cell_volume += volume[q];
+            mean_volumetric_increment += volumetric_increment[q] * volume[q];
+          }
+        mean_volumetric_increment /= cell_volume;
+
+        double mean_pressure = 0.0;
+        for (unsigned int q = 0; q < n_points; ++q)
+          {
+            materials::MaterialPointState &state = states[c * n_points + q];
+            if (update_material)
               {
-                const double rate = volumetric_increment / time_step;
-                viscous_pressure =
-                    density * length * (c_quadratic * length * rate * rate - c_linear * wave_speed * rate);
-                viscous_speed = c_linear * wave_speed - c_quadratic * length * rate;
+                // The material wants grad(du) on the midpoint configuration
+                // x - du/2; the forces use the end configuration.
+                Tensor<2, 3> end_increment;
+                for (unsigned int i = 0; i < dim; ++i)
+                  for (unsigned int j = 0; j < dim; ++j)
+                    end_increment[i][j] = increment[q][i][j];
+                if (axisymmetric)
+                  end_increment[2][2] = hoop_increment[q];
+                if (mean_dilatation)
+                  for (unsigned int i = 0; i < 3; ++i)
+                    end_increment[i][i] += (mean_volumetric_increment - volumetric_increment[q]) / 3.0;
+                const Tensor<2, 3> midpoint_increment = materials::midpoint_gradient_from_end(end_increment);
+                plastic += material.update(midpoint_increment, state).plastic_dissipation * volume[q];
+              }
+            mean_pressure += trace(state.stress) / 3.0 * volume[q];
+          }
+        mean_pressure /= cell_volume;
+
+        for (unsigned int q = 0; q < n_points; ++q)
+          {
+            const unsigned int point = c * n_points + q;
+            const SymmetricTensor<2, 3> &stress = states[point].stress;
+            const double mean = trace(stress) / 3.0;
+            const double volumetric = mean_dilatation ? mean_volumetric_increment : volumetric_increment[q];
+
+            const double density = rho0 * reference_volume[point] / volume[q];
+            const double wave_speed = std::sqrt(p_wave_modulus / density);
+            double viscous_pressure = 0.0, viscous_speed = 0.0;
+            if (time_step > 0.0 && volumetric < 0.0)
+              {
+                const double rate = volumetric / time_step;
+                viscous_pressure = density * length[q] *
+                                   (c_quadratic * length[q] * rate * rate - c_linear * wave_speed * rate);
+                viscous_speed = c_linear * wave_speed - c_quadratic * length[q] * rate;
               }
             smallest_step =
-                std::min(smallest_step, length / (viscous_speed + std::sqrt(viscous_speed * viscous_speed +
-                                                                            wave_speed * wave_speed)));
+                std::min(smallest_step, length[q] / (viscous_speed + std::sqrt(viscous_speed * viscous_speed +
+                                                                               wave_speed * wave_speed)));
 
+            // Isotropic part the forces add to the point's stress: the bulk
+            // viscosity, and with mean dilatation the cell's mean pressure in
+            // place of the point's own.
+            const double isotropic = (mean_dilatation ? mean_pressure - mean : 0.0) - viscous_pressure;
             for (unsigned int v = 0; v < n_vertices; ++v)
               for (unsigned int i = 0; i < dim; ++i)
                 {
-                  double traction = -viscous_pressure * gradient[v][i];
+                  double traction = isotropic * gradient[q][v][i];
                   for (unsigned int j = 0; j < dim; ++j)
-                    traction += stress[i][j] * gradient[v][j];
-                  force[v][i] += traction * volume;
+                    traction += stress[i][j] * gradient[q][v][j];
+                  force[v][i] += traction * volume[q];
                 }
             if (axisymmetric)
               for (unsigned int v = 0; v < n_vertices; ++v)
-                force[v][0] += (stress[2][2] - viscous_pressure) * tables.value[q][v] / radius * volume;
+                force[v][0] += (stress[2][2] + isotropic) * tables.value[q][v] / radius[q] * volume[q];
 
-            const double mean = trace(stress) / 3.0;
             const SymmetricTensor<2, 3> shear_part = deviator(stress);
-            elastic +=
-                0.5 * (mean * mean / bulk_modulus + shear_part * shear_part / (2.0 * shear_modulus)) * volume;
+            elastic += 0.5 * (mean * mean / bulk_modulus + shear_part * shear_part / (2.0 * shear_modulus)) *
+                       volume[q];
           }
 
         for (unsigned int v = 0; v < n_vertices; ++v)
@@ -711,21 +759,23 @@ namespace penetrator::solver
   {
     // The drive supplies whatever force moves its nodes as prescribed; it enters
     // as an external force on them.
-    double reaction = 0.0;
-    for (const unsigned int i : driven_dofs)
-      {
-        const double dv =
-            drive_velocity(current_time + 0.5 * time_step) - drive_velocity(current_time - 0.5 * time_step);
-        const double driven_acceleration = time_step > 0.0 ? dv / time_step : 0.0;
-        const double force = mass[i] * driven_acceleration + internal_force.local_element(i) -
-                             external_force.local_element(i) - support_force[i] - gravity_force[i];
-        external_force.local_element(i) += force;
-        reaction += force;
-      }
+    std::array<double, dim> reaction = {};
+    for (unsigned int component = 0; component < dim; ++component)
+      for (const unsigned int i : drives[component].dofs)
+        {
+          const auto &drive_velocity = drives[component].velocity;
+          const double dv =
+              drive_velocity(current_time + 0.5 * time_step) - drive_velocity(current_time - 0.5 * time_step);
+          const double driven_acceleration = time_step > 0.0 ? dv / time_step : 0.0;
+          const double force = mass[i] * driven_acceleration + internal_force.local_element(i) -
+                               external_force.local_element(i) - support_force[i] - gravity_force[i];
+          external_force.local_element(i) += force;
+          reaction[component] += force;
+        }
 
-    // internal, external, gravity, absorbed, kinetic, elastic, plastic, drive
-    // reaction, step change: one reduction per step for all of them.
-    std::array<double, 9> sums = {};
+    // internal, external, gravity, absorbed, kinetic, elastic, plastic, step
+    // change, drive reactions: one reduction per step for all of them.
+    std::array<double, 8 + dim> sums = {};
     for (unsigned int i = 0; i < n_owned_dofs; ++i)
       {
         const double v = velocity.local_element(i);
@@ -752,10 +802,10 @@ namespace penetrator::solver
     pending_absorbed_energy = 0.0;
     sums[5] = local_elastic_energy;
     sums[6] = local_plastic_work;
-    sums[7] = reaction;
-    sums[8] = pending_step_change_energy;
+    sums[7] = pending_step_change_energy;
     pending_step_change_energy = 0.0;
-    std::array<double, 9> totals;
+    std::copy(reaction.begin(), reaction.end(), sums.begin() + 8);
+    std::array<double, 8 + dim> totals;
     MPI_Allreduce(sums.data(), totals.data(), sums.size(), MPI_DOUBLE, MPI_SUM, communicator);
     energy.internal_work += totals[0];
     energy.external_work += totals[1];
@@ -764,8 +814,9 @@ namespace penetrator::solver
     energy.kinetic = totals[4];
     energy.elastic_energy_change = totals[5] - initial_elastic_energy;
     energy.plastic_dissipation += totals[6];
-    drive_reaction = totals[7];
-    energy.step_change_energy += totals[8];
+    energy.step_change_energy += totals[7];
+    for (unsigned int component = 0; component < dim; ++component)
+      drives[component].reaction = totals[8 + component];
   }
 
   template <int dim>
@@ -932,27 +983,29 @@ namespace penetrator::solver
   {
     Implementation &m = *impl;
     AssertThrow(component < dim, ExcIndexRange(component, 0, dim));
-    for (const unsigned int i : m.driven_dofs)
+    auto &drive = m.drives[component];
+    for (const unsigned int i : drive.dofs)
       m.constrained[i] = 0;
-    m.driven_dofs.clear();
-    m.drive_velocity = velocity;
+    drive.dofs.clear();
+    drive.velocity = velocity;
     for (const auto &dofs : m.node_dofs)
       {
         Point<dim> p;
         for (unsigned int d = 0; d < dim; ++d)
           p[d] = m.reference_position.local_element(dofs[d]);
         if (select(p) && !m.constrained[dofs[component]])
-          m.driven_dofs.push_back(dofs[component]);
+          drive.dofs.push_back(dofs[component]);
       }
     // Driven dofs take no acceleration from the forces; advance() sets their velocity.
-    for (const unsigned int i : m.driven_dofs)
+    for (const unsigned int i : drive.dofs)
       m.constrained[i] = 1;
   }
 
   template <int dim>
-  double ExplicitDynamics<dim>::drive_reaction() const
+  double ExplicitDynamics<dim>::drive_reaction(const unsigned int component) const
   {
-    return impl->drive_reaction;
+    AssertThrow(component < dim, ExcIndexRange(component, 0, dim));
+    return impl->drives[component].reaction;
   }
 
   template <int dim>
@@ -989,9 +1042,10 @@ namespace penetrator::solver
       for (unsigned int i = 0; i < m.n_owned_dofs; ++i)
         if (!m.constrained[i])
           step_change += factor * m.mass[i] * m.acceleration[i] * m.acceleration[i];
-      for (const unsigned int i : m.driven_dofs)
-        if (!m.constrained[i])
-          step_change -= factor * m.mass[i] * m.acceleration[i] * m.acceleration[i];
+      for (const auto &drive : m.drives)
+        for (const unsigned int i : drive.dofs)
+          if (!m.constrained[i])
+            step_change -= factor * m.mass[i] * m.acceleration[i] * m.acceleration[i];
       m.pending_step_change_energy += step_change;
     }
     m.update_absorbing_velocities(velocity_step);
@@ -1003,8 +1057,9 @@ namespace penetrator::solver
     for (unsigned int a = 0; a < m.absorbing_nodes.size(); ++a)
       for (unsigned int d = 0; d < dim; ++d)
         m.velocity.local_element(m.node_dofs[m.absorbing_nodes[a]][d]) = m.absorbing_velocity[a][d];
-    for (const unsigned int i : m.driven_dofs)
-      m.velocity.local_element(i) = m.drive_velocity(m.current_time + 0.5 * time_step);
+    for (const auto &drive : m.drives)
+      for (const unsigned int i : drive.dofs)
+        m.velocity.local_element(i) = drive.velocity(m.current_time + 0.5 * time_step);
     for (unsigned int i = 0; i < m.n_owned_dofs; ++i)
       m.displacement.local_element(i) += time_step * m.velocity.local_element(i);
     // Both exchanges in flight at once: one latency instead of two.
