@@ -17,11 +17,13 @@
 #include <deal.II/fe/fe_system.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping_q.h>
+#include <deal.II/fe/mapping_q_eulerian.h>
 #include <deal.II/grid/tria.h>
 #include <deal.II/lac/la_parallel_vector.h>
 #include <deal.II/lac/vector.h>
 #include <deal.II/numerics/data_out.h>
 #include <limits>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -1093,69 +1095,125 @@ namespace penetrator::solver
   }
 
   template <int dim>
+  void ExplicitDynamics<dim>::for_each_cell(const CellVisitor &visit) const
+  {
+    const Implementation &m = *impl;
+    constexpr unsigned int n_vertices = Implementation::n_vertices, n_points = Implementation::n_points;
+    std::array<Point<dim>, n_vertices> vertices;
+    for (unsigned int c = 0; c < m.cell_active_index.size(); ++c)
+      {
+        const unsigned int *dofs = &m.cell_dofs[c * Implementation::dofs_per_cell];
+        for (unsigned int v = 0; v < n_vertices; ++v)
+          for (unsigned int d = 0; d < dim; ++d)
+            vertices[v][d] = m.reference_position.local_element(dofs[v * dim + d]) +
+                             m.displacement.local_element(dofs[v * dim + d]);
+        visit(ArrayView<const Point<dim>>(vertices.data(), n_vertices),
+              ArrayView<const materials::MaterialPointState>(m.states.data() + c * n_points, n_points),
+              ArrayView<const double>(m.current_volume.data() + c * n_points, n_points));
+      }
+  }
+
+  namespace
+  {
+    /// A cell field of the output: its name with the unit, the unit alone, and its value at a Gauss point.
+    struct CellField
+    {
+      std::string name;
+      std::string unit;
+      std::function<double(const materials::MaterialPointState &)> value;
+    };
+
+    /// The cell means write_output shows, named by the axes: (r, z, theta) in 2D, (x, y, z) in 3D.
+    template <int dim>
+    std::vector<CellField> gauss_point_fields()
+    {
+      const std::vector<std::string> axis_names =
+          dim == 2 ? std::vector<std::string>{"r", "z", "theta"} : std::vector<std::string>{"x", "y", "z"};
+      std::vector<std::pair<unsigned int, unsigned int>> stress_components = {{0, 0}, {1, 1}, {2, 2}, {0, 1}};
+      if (dim == 3)
+        stress_components.insert(stress_components.end(), {{0, 2}, {1, 2}});
+      std::vector<CellField> fields;
+      for (const auto &[i, j] : stress_components)
+        fields.push_back(
+            {"stress_" + axis_names[i] + axis_names[j] + "_Pa", "Pa",
+             [i = i, j = j](const materials::MaterialPointState &state) { return state.stress[i][j]; }});
+      fields.push_back({"mean_stress_Pa", "Pa", [](const materials::MaterialPointState &state) {
+                          return trace(state.stress) / 3.0;
+                        }});
+      fields.push_back({"von_mises_stress_Pa", "Pa", [](const materials::MaterialPointState &state) {
+                          const SymmetricTensor<2, 3> s = deviator(state.stress);
+                          return std::sqrt(1.5 * (s * s));
+                        }});
+      fields.push_back({"equivalent_plastic_strain", "", [](const materials::MaterialPointState &state) {
+                          return state.equivalent_plastic_strain;
+                        }});
+      fields.push_back({"plastic_volumetric_strain", "", [](const materials::MaterialPointState &state) {
+                          return state.plastic_volumetric_strain;
+                        }});
+      fields.push_back({"yielding", "", [](const materials::MaterialPointState &state) {
+                          return state.yielded_in_step ? 1.0 : 0.0;
+                        }});
+      return fields;
+    }
+  } // namespace
+
+  template <int dim>
   void ExplicitDynamics<dim>::write_output(const std::string &directory, const std::string &basename,
-                                           const unsigned int frame)
+                                           const unsigned int frame, const double time_value)
   {
     Implementation &m = *impl;
+    // Drawn where the soil is now: the patches' vertices come from this mapping.
+    const MappingQEulerian<dim, typename Implementation::DistributedVector> current_configuration(
+        1, m.dof_handler, m.displacement);
     DataOut<dim> data_out;
     data_out.attach_dof_handler(m.dof_handler);
     const std::vector<DataComponentInterpretation::DataComponentInterpretation> vector_field(
         dim, DataComponentInterpretation::component_is_part_of_vector);
-    data_out.add_data_vector(m.displacement, std::vector<std::string>(dim, "displacement"),
+    data_out.add_data_vector(m.displacement, std::vector<std::string>(dim, "displacement_m"),
                              DataOut<dim>::type_dof_data, vector_field);
-    data_out.add_data_vector(m.velocity, std::vector<std::string>(dim, "velocity"),
+    data_out.add_data_vector(m.velocity, std::vector<std::string>(dim, "velocity_m_per_s"),
                              DataOut<dim>::type_dof_data, vector_field);
+    std::map<std::string, std::string> units = {{"displacement_m", "m"}, {"velocity_m_per_s", "m/s"}};
 
-    const std::vector<std::string> axis_names =
-        dim == 2 ? std::vector<std::string>{"r", "z", "theta"} : std::vector<std::string>{"x", "y", "z"};
-    std::vector<std::pair<unsigned int, unsigned int>> stress_components = {{0, 0}, {1, 1}, {2, 2}, {0, 1}};
-    if (dim == 3)
-      stress_components.insert(stress_components.end(), {{0, 2}, {1, 2}});
-    const unsigned int n_stress = stress_components.size();
-    std::vector<std::string> names;
-    for (const auto &[i, j] : stress_components)
-      names.push_back("stress_" + axis_names[i] + axis_names[j]);
-    names.insert(names.end(),
-                 {"mean_stress", "von_mises_stress", "equivalent_plastic_strain", "yielding_now", "density"});
-
+    const std::vector<CellField> fields = gauss_point_fields<dim>();
     const unsigned int n_cells = m.triangulation.n_active_cells();
-    std::vector<Vector<float>> cell_fields(names.size(), Vector<float>(n_cells));
+    std::vector<Vector<float>> cell_values(fields.size() + 1, Vector<float>(n_cells));
     constexpr unsigned int n_points = Implementation::n_points;
     for (unsigned int c = 0; c < m.cell_active_index.size(); ++c)
       {
         const unsigned int index = m.cell_active_index[c];
-        for (unsigned int q = 0; q < n_points; ++q)
+        for (unsigned int k = 0; k < fields.size(); ++k)
           {
-            const unsigned int p = c * n_points + q;
-            const auto &state = m.states[p];
-            for (unsigned int k = 0; k < n_stress; ++k)
-              cell_fields[k][index] +=
-                  state.stress[stress_components[k].first][stress_components[k].second] / n_points;
-            const SymmetricTensor<2, 3> s = deviator(state.stress);
-            cell_fields[n_stress][index] += trace(state.stress) / 3.0 / n_points;
-            cell_fields[n_stress + 1][index] += std::sqrt(1.5 * (s * s)) / n_points;
-            cell_fields[n_stress + 2][index] += state.equivalent_plastic_strain / n_points;
-            cell_fields[n_stress + 3][index] += (state.yielded_in_step ? 1.0 : 0.0) / n_points;
+            double sum = 0.0;
+            for (unsigned int q = 0; q < n_points; ++q)
+              sum += fields[k].value(m.states[c * n_points + q]);
+            cell_values[k][index] = sum / n_points;
           }
-      }
-    // Mass is conserved, so the density follows from the volume change of the cell.
-    for (unsigned int c = 0; c < m.cell_active_index.size(); ++c)
-      {
+        // Mass is conserved, so the density follows from the volume change of the cell.
         double current = 0.0, reference = 0.0;
         for (unsigned int q = 0; q < n_points; ++q)
           {
             reference += m.reference_volume[c * n_points + q];
             current += m.current_volume[c * n_points + q];
           }
-        cell_fields[n_stress + 4][m.cell_active_index[c]] = m.parameters.density * reference / current;
+        cell_values.back()[index] = m.parameters.density * reference / current;
       }
-    for (unsigned int k = 0; k < names.size(); ++k)
-      data_out.add_data_vector(cell_fields[k], names[k], DataOut<dim>::type_cell_data);
-    data_out.build_patches();
+    for (unsigned int k = 0; k < fields.size(); ++k)
+      {
+        data_out.add_data_vector(cell_values[k], fields[k].name, DataOut<dim>::type_cell_data);
+        if (!fields[k].unit.empty())
+          units[fields[k].name] = fields[k].unit;
+      }
+    data_out.add_data_vector(cell_values.back(), "density_kg_per_m3", DataOut<dim>::type_cell_data);
+    units["density_kg_per_m3"] = "kg/m**3";
+    data_out.build_patches(current_configuration);
 
+    DataOutBase::VtkFlags flags(m.current_time, frame);
+    flags.physical_units = units;
+    data_out.set_flags(flags);
     const std::string pvtu =
         data_out.write_vtu_with_pvtu_record(directory + "/", basename, frame, m.communicator, 4);
-    m.pvd_records.emplace_back(m.current_time, pvtu);
+    m.pvd_records.emplace_back(time_value, pvtu);
     const EnergyBalance &e = m.energy;
     if (m.pvd_records.size() == 1)
       m.energy_table
@@ -1174,11 +1232,14 @@ namespace penetrator::solver
                               [&](std::ostream &out) { out << m.energy_table.str(); });
       }
 
-    DataOutBase::DataOutFilter filter(DataOutBase::DataOutFilterFlags(true, true));
+    // Shared vertices would be merged, and a merged vertex keeps the value of
+    // one of its cells: the cell fields would be smeared onto their neighbours.
+    DataOutBase::DataOutFilter filter(
+        DataOutBase::DataOutFilterFlags(/*filter_duplicate_vertices=*/false, /*xdmf_hdf5_output=*/true));
     data_out.write_filtered_data(filter);
     const std::string h5 = basename + "_" + Utilities::int_to_string(frame, 4) + ".h5";
     data_out.write_hdf5_parallel(filter, directory + "/" + h5, m.communicator);
-    m.xdmf_entries.push_back(data_out.create_xdmf_entry(filter, h5, m.current_time, m.communicator));
+    m.xdmf_entries.push_back(data_out.create_xdmf_entry(filter, h5, time_value, m.communicator));
     data_out.write_xdmf_file(m.xdmf_entries, directory + "/" + basename + ".xdmf", m.communicator);
   }
 

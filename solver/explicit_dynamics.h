@@ -5,6 +5,7 @@
 #include "solver/energy_balance.h"
 #include "solver/explicit_dynamics_parameters.h"
 
+#include <deal.II/base/array_view.h>
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
 #include <deal.II/base/types.h>
@@ -120,16 +121,52 @@ namespace penetrator::solver
     dealii::types::global_dof_index n_quadrature_points() const;
 
     /**
+     * Visits the locally owned cells in the current configuration: the
+     * positions of the cell's 2^dim vertices (deal.II's vertex order), and of
+     * its 2^dim Gauss points the material states and the current volumes dV
+     * (m^3; 2 pi r dA in the axisymmetric case).
+     */
+    using CellVisitor = std::function<void(dealii::ArrayView<const dealii::Point<dim>> vertices,
+                                           dealii::ArrayView<const materials::MaterialPointState> states,
+                                           dealii::ArrayView<const double> volumes)>;
+    void for_each_cell(const CellVisitor &visit) const;
+
+    /**
      * Writes frame `frame` of the series `basename` into the existing
      * `directory`: basename_NNNN.pvtu with its .vtu pieces, the updated
      * basename.pvd, the same fields as basename_NNNN.h5 with the series
      * basename.xdmf, and the energies of every frame so far in
-     * basename_energy.csv. Fields: displacement, velocity (nodal); Cauchy
-     * stress components, mean stress, von Mises stress, equivalent plastic
-     * strain, fraction of points yielding in the last step, density (cell
-     * averages).
+     * basename_energy.csv.
+     *
+     * `time_value` is the frame's time in the .pvd and .xdmf series, what
+     * ParaView shows as "Time": the blow number for a frame at the end of a
+     * blow, a fraction in between for frames within a blow. The physical time
+     * goes to the energy table (time_s) and, with the frame number, to each
+     * .vtu's TIME and CYCLE field data.
+     *
+     * The mesh is written in its current configuration (reference position
+     * plus displacement), so that the soil meets a rigid body drawn at its
+     * own current position without a Warp By Vector.
+     *
+     * Field names are the quantity followed by its SI unit (also attached to
+     * the .vtu arrays as their unit), none for dimensionless quantities;
+     * components are named by the axes, (r, z, theta) in the axisymmetric case
+     * and (x, y, z) in 3D:
+     * - nodal: displacement_m, velocity_m_per_s;
+     * - cell means over the 2^dim Gauss points, constant in each cell:
+     *   stress_rr_Pa, stress_zz_Pa, stress_thetatheta_Pa, stress_rz_Pa (3D:
+     *   stress_xx_Pa ... stress_yz_Pa; Cauchy, tension positive),
+     *   mean_stress_Pa (trace / 3), von_mises_stress_Pa,
+     *   equivalent_plastic_strain, plastic_volumetric_strain (positive is
+     *   dilation), yielding (fraction of the cell's points on the yield
+     *   surface in the last step, 0 to 1), density_kg_per_m3 (from the
+     *   cell's volume change).
+     * deal.II writes cell data as values at the cell's own copies of its
+     * vertices (the .vtu and the .h5 alike), so a ParaView threshold on a
+     * cell field with all points required selects whole cells by their mean.
      */
-    void write_output(const std::string &directory, const std::string &basename, unsigned int frame);
+    void write_output(const std::string &directory, const std::string &basename, unsigned int frame,
+                      double time_value);
 
   private:
     struct Implementation;
