@@ -102,12 +102,14 @@ namespace penetrator::solver
 
     /// Per owned node, in the engine's callback order.
     std::vector<double> masses, normal_stiffness;
+    /// The stiffness and penetration at the last step (penetration 0: not in contact).
+    std::vector<double> applied_stiffness, penetration;
     std::vector<Tensor<1, dim>> tangential_force, previous_force;
 
     Tensor<1, dim> force_on_body;
     unsigned int n_active = 0;
     /// This rank's share; summed in energies().
-    double local_friction = 0.0, local_stored = 0.0, local_work_on_soil = 0.0;
+    double local_friction = 0.0, local_stored = 0.0, local_work_on_soil = 0.0, local_penalty_update = 0.0;
     /// The body's terms, the same on every rank.
     ContactEnergies body_energies;
   };
@@ -170,6 +172,8 @@ namespace penetrator::solver
     tangential_force.assign(masses.size(), Tensor<1, dim>());
     previous_force.assign(masses.size(), Tensor<1, dim>());
     update_penalty();
+    applied_stiffness = normal_stiffness;
+    penetration.assign(masses.size(), 0.0);
 
     body_energies.body_kinetic = body_energies.body_kinetic_input = body_kinetic(state.previous_time_step);
   }
@@ -292,13 +296,14 @@ namespace penetrator::solver
   ContactEnergies PenetratorContact<dim>::energies() const
   {
     const Implementation &m = *impl;
-    const double local[3] = {m.local_stored, m.local_friction, m.local_work_on_soil};
-    double global[3];
-    MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_SUM, m.communicator);
+    const double local[4] = {m.local_stored, m.local_friction, m.local_work_on_soil, m.local_penalty_update};
+    double global[4];
+    MPI_Allreduce(local, global, 4, MPI_DOUBLE, MPI_SUM, m.communicator);
     ContactEnergies energies = m.body_energies;
     energies.stored_penalty_energy = global[0];
     energies.friction_dissipation = global[1];
     energies.work_on_soil = global[2];
+    energies.penalty_update_energy = global[3];
     return energies;
   }
 
@@ -382,20 +387,30 @@ namespace penetrator::solver
                 const Tensor<1, dim> slip = (tangential - trial) / kt;
                 m.local_friction -= 0.5 * ((carried + tangential) * slip);
               }
+            // A node in contact across update_penalty(): the trapezoidal work
+            // of this step differs from the change of spring energy by
+            // 1/2 (k' - k) p^n p^{n+1} + 1/2 |f_t^n|^2 (1/k_t' - 1/k_t).
+            const double old_kn = m.applied_stiffness[i];
+            if (old_kn != kn && m.penetration[i] > 0.0)
+              m.local_penalty_update += 0.5 * (kn - old_kn) * m.penetration[i] * penetration +
+                                        0.5 * carried.norm_square() * (1.0 / kt - 1.0 / (kt_ratio * old_kn));
             history = tangential;
             force = normal_force * normal + tangential;
             m.local_stored += 0.5 * kn * penetration * penetration + 0.5 * tangential.norm_square() / kt;
+            m.penetration[i] = penetration;
             local_sums[dim] += 1.0;
             if (obstacle == Obstacle::penetrator)
               for (unsigned int d = 0; d < dim; ++d)
                 local_sums[d] -= force[d];
           }
-        else if (history.norm_square() > 0.0)
+        else
           {
+            m.penetration[i] = 0.0;
             // The stick spring of a node that lets go releases its energy: dissipated.
             m.local_friction += 0.5 * history.norm_square() / kt;
             history = Tensor<1, dim>();
           }
+        m.applied_stiffness[i] = kn;
         forces[i] = force;
         m.local_work_on_soil += 0.5 * ((m.previous_force[i] + force) * (time_step * velocities[i]));
         m.previous_force[i] = force;

@@ -72,6 +72,13 @@ namespace penetrator::solver
     double work_on_soil = 0.0;
     /// Work of the contact forces on the body.
     double work_on_body = 0.0;
+    /**
+     * Energy the springs gained, without work, when update_penalty() changed
+     * them under nodes in contact: in the step after the change, the
+     * trapezoidal work of node i falls short of its spring energy change by
+     * 1/2 (k' - k) p^n p^{n+1} + 1/2 |f_t^n|^2 (1 / k_t' - 1 / k_t).
+     */
+    double penalty_update_energy = 0.0;
 
     /// The engine's kinetic estimate 1/2 M v^{n+1/2} . (v^{n+1/2} + dt_n a^{n+1}) for the body.
     double body_kinetic = 0.0;
@@ -88,7 +95,8 @@ namespace penetrator::solver
      */
     double contact_residual() const
     {
-      return work_on_soil + work_on_body + stored_penalty_energy + friction_dissipation;
+      return work_on_soil + work_on_body + stored_penalty_energy + friction_dissipation -
+             penalty_update_energy;
     }
     /// The body's own audit: zero to round-off.
     double body_residual() const
@@ -160,7 +168,8 @@ namespace penetrator::solver
     /**
      * Recomputes the penalty stiffnesses from the engine's current stable
      * step (e.g. at the start of each blow). The springs' stored energy
-     * changes with them without work: call it when the body is at rest.
+     * changes with them without work (ContactEnergies::penalty_update_energy):
+     * call it when the body is at rest.
      */
     void update_penalty();
 

@@ -32,14 +32,18 @@ namespace
 //   work on the slip, which is how friction is booked. What remains are the
 //   steps in which a node enters or leaves contact (the trapezoid counts the
 //   force over the whole step), signed and largely cancelling, and the
-//   turning of the normal on the curved nose. Measured: 1.8e-5 of the
-//   impact energy; tolerance 5e-5. Booking friction with the end-of-step
-//   force instead (|f_t| |slip|, inconsistent with the trapezoid) gives
-//   1.4e-4 and fails, as does any friction term left out (0.14).
+//   turning of the normal on the curved nose. The run also rescales the
+//   springs half-way (update_penalty()), whose energy is booked exactly
+//   (penalty_update_energy; with an update in every step, the booking takes
+//   the residual from 4.5e-4 J down to 3e-5 J). Measured: 3.2e-5 of the
+//   impact energy; tolerance 7e-5. Booking friction with the end-of-step
+//   force instead (|f_t| |slip|, inconsistent with the trapezoid) gave
+//   1.4e-4 (without the half-way update) and fails, as does any friction
+//   term left out (0.14).
 // - The whole: kinetic of soil and body + internal work + absorbed +
-//   friction + stored = initial kinetic + blows + gravity work + supports'
-//   work (+ the step-change terms): the engine's audit closes to round-off on
-//   its own, so the total carries the contact's 5e-5.
+//   friction + stored = initial kinetic + blows + penalty updates + gravity
+//   work + supports' work (+ the step-change terms): the engine's audit closes to round-off on
+//   its own, so the total carries the contact's 7e-5.
 TEST(ContactEnergy, ImpactAuditsClose)
 {
   Triangulation<2> mesh;
@@ -49,8 +53,15 @@ TEST(ContactEnergy, ImpactAuditsClose)
   const PenetratorContact<2> &contact = setup.contact;
 
   unsigned int largest_active = 0;
+  bool penalty_updated = false;
   while (engine.time() < 3e-3)
     {
+      // As at the start of a blow; the deformed mesh has a slightly different stable step.
+      if (!penalty_updated && engine.time() > 1.5e-3)
+        {
+          setup.contact.update_penalty();
+          penalty_updated = true;
+        }
       engine.advance();
       largest_active = std::max(largest_active, contact.n_active_contact_nodes());
     }
@@ -67,16 +78,17 @@ TEST(ContactEnergy, ImpactAuditsClose)
   const double supports_work = soil_energy.external_work - e.work_on_soil;
   const double total = soil_energy.kinetic + e.body_kinetic + soil_energy.internal_work +
                        soil_energy.absorbed + e.friction_dissipation + e.stored_penalty_energy -
-                       soil_energy.initial_kinetic - e.body_kinetic_input - soil_energy.gravity_work -
-                       e.body_gravity_work - supports_work - soil_energy.step_change_energy -
-                       e.body_step_change_energy;
-  std::printf("residuals: body %.2e, contact %.2e, engine %.2e, total %.2e J\n", e.body_residual(),
-              e.contact_residual(), soil_energy.residual(), total);
+                       e.penalty_update_energy - soil_energy.initial_kinetic - e.body_kinetic_input -
+                       soil_energy.gravity_work - e.body_gravity_work - supports_work -
+                       soil_energy.step_change_energy - e.body_step_change_energy;
+  std::printf("residuals: body %.2e, contact %.2e, engine %.2e, total %.2e J; penalty update %.2e J\n",
+              e.body_residual(), e.contact_residual(), soil_energy.residual(), total,
+              e.penalty_update_energy);
 
   // The impact must have done something for the audits to mean anything.
   ASSERT_GT(e.friction_dissipation, 0.01 * input);
   ASSERT_GT(soil_energy.plastic_dissipation, 0.01 * input);
   EXPECT_LT(std::abs(e.body_residual()), 1e-12 * input);
-  EXPECT_LT(std::abs(e.contact_residual()), 5e-5 * input);
-  EXPECT_LT(std::abs(total), 5e-5 * input);
+  EXPECT_LT(std::abs(e.contact_residual()), 7e-5 * input);
+  EXPECT_LT(std::abs(total), 7e-5 * input);
 }
