@@ -119,6 +119,8 @@ namespace
     double plateau_ratio;
     /// Largest kinetic energy over the plastic work so far, during the last 40 % of the settlement.
     double kinetic_over_plastic_work;
+    /// Work of the nodal forces neither stored elastically nor dissipated plastically, over the plastic work.
+    double unaccounted_work_fraction;
   };
 
   PunchResult push_punch(const unsigned int bulk_cells_per_radius, const bool rough,
@@ -184,11 +186,13 @@ namespace
             ++next_report;
           }
       }
+    const EnergyBalance energy = engine.energy_balance();
     const PunchResult result{final_sum / final_time, late_sum / late_time / (final_sum / final_time),
-                             kinetic_fraction};
-    std::printf("  limit p/c = %.4f, plateau ratio %.4f, kinetic / plastic work <= %.1e, %u steps\n",
+                             kinetic_fraction, energy.viscous_dissipation() / energy.plastic_dissipation};
+    std::printf("  limit p/c = %.4f, plateau ratio %.4f, kinetic / plastic work <= %.1e, unaccounted work "
+                "%.1e, %u steps\n",
                 result.limit_pressure_over_c, result.plateau_ratio, result.kinetic_over_plastic_work,
-                engine.step_number());
+                result.unaccounted_work_fraction, engine.step_number());
     return result;
   }
 
@@ -216,6 +220,12 @@ namespace
         // The ringing moves the two averages by well under 1 %; a load still
         // rising (as with locking elements, 2-3 % over this window) does not pass.
         EXPECT_NEAR(result.plateau_ratio, 1.0, 0.01);
+        // Conservation of energy: the work of the nodal forces is the elastic
+        // plus the plastic work at the points only if the forces are the
+        // transpose of the mean-dilatation strain operator (measured <= 7e-8
+        // of the plastic work; forces with each point's own pressure leave
+        // 0.7-4.5e-6, without changing the limit load visibly).
+        EXPECT_LT(std::abs(result.unaccounted_work_fraction), 3e-7);
       }
     // Measured errors (smooth, rough): +5.7 %, +6.8 % at a/4 and +3.4 %,
     // +3.9 % at a/8, converging from above like a kinematic bound; 5 % is the
