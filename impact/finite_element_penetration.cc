@@ -99,7 +99,8 @@ namespace penetrator::impact
     EnergyTotals e;
     e.kinetic = s.kinetic + c.body_kinetic - s.step_change_energy - c.body_step_change_energy;
     e.soil_elastic = s.elastic_energy_change;
-    e.stored = s.elastic_energy_change + c.stored_penalty_energy;
+    // Re-scaling the penalty springs at a blow's start changes their energy without work.
+    e.stored = s.elastic_energy_change + c.stored_penalty_energy - c.penalty_update_energy;
     e.plastic = s.plastic_dissipation;
     e.friction = c.friction_dissipation;
     e.absorbed = s.absorbed;
@@ -235,7 +236,6 @@ namespace penetrator::impact
   void FiniteElementPenetration::write_frame(const std::string &directory, const unsigned int frame,
                                              const double time_value)
   {
-    impl->soil->write_output(directory, "solution", frame);
-    (void)time_value;
+    impl->soil->write_output(directory, "solution", frame, time_value);
   }
 } // namespace penetrator::impact

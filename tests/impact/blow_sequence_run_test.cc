@@ -132,9 +132,8 @@ namespace
 
     // One ParaView frame per blow (blow 0 included), and the plot.
     const std::string pvd = read(scratch / "serial" / "solution.pvd");
-    EXPECT_EQ(std::distance(std::sregex_iterator(pvd.begin(), pvd.end(), std::regex("<DataSet ")),
-                            std::sregex_iterator()),
-              6);
+    const std::regex data_set("<DataSet ");
+    EXPECT_EQ(std::distance(std::sregex_iterator(pvd.begin(), pvd.end(), data_set), std::sregex_iterator()), 6);
     EXPECT_EQ(read(scratch / "serial" / "depth_vs_impact.png").substr(1, 3), "PNG");
     // Progress on the terminal: blow k of N with the time left.
     EXPECT_TRUE(std::regex_search(serial.standard_output, std::regex(R"(blow 3 of 5: depth \d+\.\d+ mm)")))
