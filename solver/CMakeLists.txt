@@ -3,6 +3,8 @@ add_project_library(solver
     atomic_file.cc
     explicit_dynamics.cc
     explicit_dynamics_parameters.cc
+    penetrator_surface_output.cc
+    plastic_zone.cc
   DEPENDS
     geometry
     materials)

@@ -41,7 +41,7 @@ endfunction()
 find_program(MPIEXEC_EXECUTABLE NAMES mpirun mpiexec)
 set(MPIEXEC_NUMPROC_FLAG -np)
 
-foreach(component geometry materials solver impact)
+foreach(component geometry materials solver impact paraview)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()
