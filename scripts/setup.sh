@@ -18,6 +18,8 @@ packages=(
   openmpi-bin libopenmpi-dev  # mpirun
   libgtest-dev            # unit tests
   gnuplot-nox             # the depth-versus-impact plot
+  python3-paraview        # pvpython/pvbatch: the ParaView scripts and their tests
+  xvfb xauth libgl1-mesa-dri  # an X display for pvbatch to render on (xvfb-run)
 )
 
 missing=()
