@@ -16,16 +16,10 @@ image=$2
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 scripts=$(cd "${here}/../../scripts/paraview" && pwd)
 
-for program in pvbatch pvpython xvfb-run; do
-  if ! command -v "${program}" >/dev/null; then
-    echo "SKIPPED: ${program} not found (Debian packages python3-paraview and xvfb, installed by scripts/setup.sh)"
-    exit 77
-  fi
-done
+source "${here}/paraview_programs.sh"
+require_paraview_programs
 
 state=${run_directory}/penetrator_run.pvsm
 rm -f "${state}" "${image}"
-# -noreset: see check_plastic_zone.sh.
-xvfb_arguments=(-a -s "-noreset -screen 0 1280x1024x24")
-xvfb-run "${xvfb_arguments[@]}" pvpython "${scripts}/open_run.py" "${run_directory}"
-xvfb-run "${xvfb_arguments[@]}" pvbatch "${here}/render_state.py" "${state}" "${image}"
+with_x_display pvpython "${scripts}/open_run.py" "${run_directory}"
+with_x_display pvbatch "${here}/render_state.py" "${state}" "${image}"

@@ -18,25 +18,20 @@ shift 3
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 scripts=$(cd "${here}/../../scripts/paraview" && pwd)
 
-for program in pvbatch pvpython xvfb-run; do
-  if ! command -v "${program}" >/dev/null; then
-    echo "SKIPPED: ${program} not found (Debian packages python3-paraview and xvfb, installed by scripts/setup.sh)"
-    exit 77
-  fi
-done
+source "${here}/paraview_programs.sh"
+require_paraview_programs
 
 rm -rf "${output_directory}"
 width=640
 height=480
-# -noreset: an X server that resets when its last client leaves drops the
-# connections made meanwhile, and pvbatch connects more than once.
-xvfb-run -a -s "-noreset -screen 0 1280x1024x24" \
-  pvbatch "${scripts}/plastic_zone.py" "${run_directory}" --threshold "${threshold}" \
+with_x_display pvbatch "${scripts}/plastic_zone.py" "${run_directory}" --threshold "${threshold}" \
   --blows "$@" --output-directory "${output_directory}" --image-size "${width}" "${height}"
 
-images=()
-for blow in "$@"; do
-  images+=("${output_directory}/plastic_zone_blow_${blow}.png")
-done
+shopt -s nullglob
+images=("${output_directory}"/plastic_zone_blow_*.png)
+if ((${#images[@]} != $#)); then
+  echo "FAILED: ${#images[@]} images in ${output_directory} for the $# blows $*"
+  exit 1
+fi
 pvpython "${here}/compare_plastic_zone.py" "${run_directory}/plastic_zone_solver.csv" \
   "${output_directory}/plastic_zone.csv" "${width}" "${height}" "${images[@]}"
