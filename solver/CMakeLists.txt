@@ -5,6 +5,8 @@ add_project_library(solver
     explicit_dynamics.cc
     explicit_dynamics_parameters.cc
     penetrator_contact.cc
+    penetrator_surface_output.cc
+    plastic_zone.cc
   DEPENDS
     geometry
     materials)
