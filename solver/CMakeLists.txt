@@ -1,6 +1,8 @@
 add_project_library(solver
   SOURCES
     atomic_file.cc
+    binary_record.cc
+    checkpoint_directory.cc
     explicit_dynamics.cc
     explicit_dynamics_parameters.cc
   DEPENDS

@@ -9,6 +9,7 @@
 #include <deal.II/base/tensor.h>
 #include <deal.II/base/types.h>
 #include <functional>
+#include <iosfwd>
 #include <memory>
 #include <string>
 #include <vector>
@@ -134,5 +135,39 @@ namespace penetrator::solver
   private:
     struct Implementation;
     std::unique_ptr<Implementation> impl;
+
+  public:
+    /**
+     * Writes this rank's part of the dynamic state (binary, with format
+     * version, sizes and a checksum): displacements, velocities,
+     * accelerations, the previous step's forces, the geostatic support
+     * forces, the quadrature points' states, positions and volumes, time, step
+     * count, previous and stable time step, the energies with their parts not
+     * yet summed over the ranks, the elastic-energy reference, the drive's
+     * reaction and the output series written so far. Not collective: every
+     * rank writes its own stream, e.g. engine_rank_R.bin of a checkpoint
+     * (CheckpointWriter). Tractions, the nodal-force callback and the drive are
+     * code, not state: the caller installs them again before load_state().
+     */
+    void save_state(std::ostream &out) const;
+    /**
+     * Restores what save_state() wrote, so that this engine continues bit for
+     * bit like the one that wrote it. Build this engine on the same mesh (the
+     * same coarse mesh and refinement on the same number of ranks, so that
+     * p4est partitions it alike) with the same parameters, install the same
+     * tractions, nodal-force callback and drive, then call load_state() in
+     * place of set_geostatic_stress(), set_velocity() and
+     * set_quadrature_point_states(). Collective. Throws std::invalid_argument
+     * on every rank alike, leaving the engine unchanged, for a stream that is
+     * not an engine state of this format, is truncated or corrupted, or was
+     * written on another number of ranks, for another mesh or partition,
+     * with other parameters, or with other constraints, tractions, callback or
+     * drive.
+     */
+    void load_state(std::istream &in);
+
+  private:
+    /// Sizes and fingerprints (mesh, partition, parameters, constraints, loads) a saved state must match.
+    std::string state_signature() const;
   };
 } // namespace penetrator::solver

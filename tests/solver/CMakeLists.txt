@@ -29,3 +29,6 @@ add_gtest(test_mesh_checks SOURCES test_mesh_checks.cc DEPENDS solver solver_tes
 add_gtest(test_atomic_file SOURCES test_atomic_file.cc DEPENDS solver GTest::gtest_main LABELS unit)
 add_gtest(test_energy_audit_variable_step SOURCES test_energy_audit_variable_step.cc DEPENDS solver solver_test_main LABELS unit)
 add_gtest(test_inverted_element_mpi SOURCES test_inverted_element_mpi.cc DEPENDS solver solver_test_main LABELS unit MPI_RANKS 2 TIMEOUT 60)
+add_gtest(test_checkpoint_engine SOURCES test_checkpoint_engine.cc DEPENDS solver solver_test_main LABELS unit)
+add_gtest(test_checkpoint_engine_mpi SOURCES test_checkpoint_engine_mpi.cc DEPENDS solver solver_test_main LABELS unit MPI_RANKS 2 TIMEOUT 120)
+add_gtest(test_checkpoint_directory SOURCES test_checkpoint_directory.cc DEPENDS solver GTest::gtest_main LABELS unit)
