@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
 #include <deal.II/base/mpi.h>
 #include <fcntl.h>
 #include <fstream>
@@ -174,7 +175,9 @@ namespace penetrator::solver
   {
     const fs::path partial = checkpoints / (padded(number) + partial_suffix);
     run_on_root(communicator, [&]() {
-      fs::create_directories(checkpoints);
+      // The new directory's own entry must reach the disk too, or a power loss could lose all checkpoints.
+      if (fs::create_directories(checkpoints))
+        flush_to_disk(checkpoints.parent_path(), true);
       for (const unsigned int existing : numbered_directories(checkpoints))
         if (existing >= number && is_complete(checkpoints / padded(existing), existing))
           throw std::invalid_argument(

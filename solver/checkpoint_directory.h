@@ -13,7 +13,8 @@ namespace penetrator::solver
    * loss) leaves either the previous or the new checkpoint complete:
    *
    * - begin(k) creates checkpoints/NNNN.partial, into which every rank
-   *   writes its files (names from rank_file_name());
+   *   writes its files (plain files, no subdirectories; per-rank names from
+   *   rank_file_name());
    * - commit(k), after every rank has closed its files, makes rank 0 flush
    *   them to disk, write the manifest (every file with its size), rename the
    *   directory to checkpoints/NNNN and flush the rename, then delete all but
@@ -26,8 +27,9 @@ namespace penetrator::solver
    * *.obsolete) are removed by the next begin().
    *
    * begin() and commit() are collective over `communicator`; rank 0 does the
-   * file-system work, and every rank throws alike if it fails. Without MPI
-   * initialised the writer works serially.
+   * file-system work (the run directory must be shared by all ranks), and
+   * every rank throws alike if it fails. Without MPI initialised the writer
+   * works serially.
    */
   class CheckpointWriter
   {

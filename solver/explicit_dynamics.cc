@@ -1196,7 +1196,7 @@ namespace penetrator::solver
     const std::string engine_state_kind = "penetrator explicit engine state";
     constexpr std::uint32_t engine_state_version = 1;
 
-    // save_state() writes these structs field by field; a new field must be added there and here.
+    // save_state() writes these structs field by field: a field added to them must be saved there too.
     static_assert(sizeof(materials::MaterialPointState) == 9 * sizeof(double),
                   "MaterialPointState changed: update ExplicitDynamics::save_state() and load_state()");
     static_assert(sizeof(EnergyBalance) == 9 * sizeof(double),
