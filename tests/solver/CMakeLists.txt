@@ -32,3 +32,4 @@ add_gtest(test_inverted_element_mpi SOURCES test_inverted_element_mpi.cc DEPENDS
 add_gtest(test_checkpoint_engine SOURCES test_checkpoint_engine.cc DEPENDS solver solver_test_main LABELS unit)
 add_gtest(test_checkpoint_engine_mpi SOURCES test_checkpoint_engine_mpi.cc DEPENDS solver solver_test_main LABELS unit MPI_RANKS 2 TIMEOUT 120)
 add_gtest(test_checkpoint_directory SOURCES test_checkpoint_directory.cc DEPENDS solver GTest::gtest_main LABELS unit)
+add_gtest(test_checkpoint_kill SOURCES test_checkpoint_kill.cc DEPENDS solver GTest::gtest LABELS unit)
