@@ -2,6 +2,8 @@ add_project_library(solver
   SOURCES
     atomic_file.cc
     contact_parameters.cc
+    binary_record.cc
+    checkpoint_directory.cc
     explicit_dynamics.cc
     explicit_dynamics_parameters.cc
     penetrator_contact.cc
