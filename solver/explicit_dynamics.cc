@@ -1,5 +1,7 @@
 #include "solver/explicit_dynamics.h"
 
+#include "solver/order_independent_sum.h"
+
 #include "materials/mohr_coulomb.h"
 #include "materials/objective_rotation.h"
 #include "solver/atomic_file.h"
@@ -184,6 +186,10 @@ namespace penetrator::solver
     unsigned int n_owned_dofs = 0;
 
     DistributedVector reference_position, displacement, velocity, internal_force, external_force;
+    /// Typical nodal force, p-wave modulus times the largest point's area (volume^(2/3)), N.
+    double force_scale = 1.0;
+    /// The internal forces, assembled independently of the partition (OrderIndependentSum).
+    std::unique_ptr<OrderIndependentSum> internal_force_sum;
 
     std::vector<unsigned int> cell_dofs; ///< [cell][vertex][component] local dof indices
     std::vector<unsigned int> cell_active_index;
@@ -325,7 +331,6 @@ namespace penetrator::solver
   {
     std::vector<types::global_dof_index> dofs(dofs_per_cell);
     bool invalid_cell_found = false;
-    DistributedVector lumped_mass(partitioner);
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
         {
@@ -359,13 +364,6 @@ namespace penetrator::solver
                   det * tables.weight * (axisymmetric ? 2.0 * numbers::PI * position[0] : 1.0);
               reference_volume.push_back(volume);
               point_position.push_back(position);
-              // Row-sum lumping of the consistent mass: positive on the axis too,
-              // where nodal (Lobatto) quadrature would give zero in the axisymmetric case.
-              const unsigned int first = cell_dofs.size() - dofs_per_cell;
-              for (unsigned int v = 0; v < n_vertices; ++v)
-                for (unsigned int d = 0; d < dim; ++d)
-                  lumped_mass.local_element(cell_dofs[first + v * dim + d]) +=
-                      parameters.density * tables.value[q][v] * volume;
             }
         }
     // Thrown on every rank alike, so that no rank is left waiting in a
@@ -375,10 +373,26 @@ namespace penetrator::solver
                                   "degenerate; check the vertex order)");
     states.resize(reference_volume.size());
     current_volume = reference_volume;
-    lumped_mass.compress(VectorOperation::add);
+
+    const double largest_volume = Utilities::MPI::max(
+        reference_volume.empty() ? 0.0 : *std::max_element(reference_volume.begin(), reference_volume.end()),
+        communicator);
+    force_scale = p_wave_modulus * std::pow(largest_volume, 2.0 / 3.0);
+    internal_force_sum = std::make_unique<OrderIndependentSum>(partitioner, force_scale);
+    // Row-sum lumping of the consistent mass: positive on the axis too,
+    // where nodal (Lobatto) quadrature would give zero in the axisymmetric case.
+    OrderIndependentSum lumped_mass(partitioner, parameters.density * largest_volume);
+    for (unsigned int c = 0; c < cell_active_index.size(); ++c)
+      for (unsigned int q = 0; q < n_points; ++q)
+        for (unsigned int v = 0; v < n_vertices; ++v)
+          for (unsigned int d = 0; d < dim; ++d)
+            lumped_mass.add(cell_dofs[(c * n_vertices + v) * dim + d],
+                            parameters.density * tables.value[q][v] * reference_volume[c * n_points + q]);
+    lumped_mass.compress();
+    lumped_mass.throw_if_lost("a lumped mass", communicator);
     reference_position.update_ghost_values();
     for (unsigned int i = 0; i < n_owned_dofs; ++i)
-      mass[i] = lumped_mass.local_element(i);
+      mass[i] = lumped_mass.value(i);
   }
 
   template <int dim>
@@ -412,12 +426,9 @@ namespace penetrator::solver
                                       update_quadrature_points);
     std::vector<types::global_dof_index> dofs(dofs_per_cell);
     DistributedVector constraint_count(partitioner);
-    std::array<DistributedVector, dim> damping;
-    for (auto &vector : damping)
-      vector.reinit(partitioner);
-
     const double rho = parameters.density;
     const double normal_impedance = std::sqrt(rho * p_wave_modulus);
+    std::vector<OrderIndependentSum> damping(dim, OrderIndependentSum(partitioner, force_scale / std::sqrt(p_wave_modulus / rho)));
     const double tangential_impedance = std::sqrt(rho * shear_modulus);
 
     for (const auto &cell : dof_handler.active_cell_iterators())
@@ -451,16 +462,19 @@ namespace penetrator::solver
                             face_values.JxW(q) * face_values.shape_value(i, q) *
                             (axisymmetric ? 2.0 * numbers::PI * face_values.quadrature_point(q)[0] : 1.0);
                         for (unsigned int j = 0; j < dim; ++j)
-                          damping[j].local_element(local) +=
+                          damping[j].add(local,
                               area *
                               (normal_impedance * n[component] * n[j] +
-                               tangential_impedance * ((component == j ? 1.0 : 0.0) - n[component] * n[j]));
+                               tangential_impedance * ((component == j ? 1.0 : 0.0) - n[component] * n[j])));
                       }
                 }
             }
     constraint_count.compress(VectorOperation::add);
-    for (auto &vector : damping)
-      vector.compress(VectorOperation::add);
+    for (auto &sum : damping)
+      {
+        sum.compress();
+        sum.throw_if_lost("a dashpot coefficient", communicator);
+      }
 
     double extent = 0.0;
     for (const auto &vertex : triangulation.get_vertices())
@@ -475,7 +489,7 @@ namespace penetrator::solver
         Tensor<2, dim> block;
         for (unsigned int i = 0; i < dim; ++i)
           for (unsigned int j = 0; j < dim; ++j)
-            block[i][j] = damping[j].local_element(dofs[i]);
+            block[i][j] = damping[j].value(dofs[i]);
         if (block.norm() > 0.0)
           {
             absorbing_nodes.push_back(&dofs - node_dofs.data());
@@ -526,7 +540,7 @@ namespace penetrator::solver
   void ExplicitDynamics<dim>::Implementation::assemble_internal_forces(const double time_step,
                                                                        const bool update_material)
   {
-    internal_force = 0.0;
+    internal_force_sum->zero();
     const double rho0 = parameters.density;
     const double c_linear = parameters.linear_bulk_viscosity;
     const double c_quadratic = parameters.quadratic_bulk_viscosity;
@@ -705,11 +719,18 @@ namespace penetrator::solver
 
         for (unsigned int v = 0; v < n_vertices; ++v)
           for (unsigned int d = 0; d < dim; ++d)
-            internal_force.local_element(dofs[v * dim + d]) += force[v][d];
+            internal_force_sum->add(dofs[v * dim + d], force[v][d]);
       }
-    internal_force.compress(VectorOperation::add);
-    // A negative step marks an inverted element on some rank.
-    const double global_step = Utilities::MPI::min(element_inverted ? -1.0 : smallest_step, communicator);
+    internal_force_sum->compress();
+    for (unsigned int i = 0; i < n_owned_dofs; ++i)
+      internal_force.local_element(i) = internal_force_sum->value(i);
+    // A negative step marks an inverted element (-2) or a force out of the
+    // assembly's range (-1) on some rank, so that every rank stops alike.
+    const double global_step = Utilities::MPI::min(
+        element_inverted ? -2.0 : (internal_force_sum->lost_a_contribution() ? -1.0 : smallest_step), communicator);
+    if (global_step == -1.0)
+      throw std::runtime_error("a nodal force beyond the range of the assembly at t = " +
+                               std::to_string(current_time) + " s: the solution has blown up");
     if (global_step < 0.0)
       throw std::runtime_error(
           "an element turned inside out (non-positive Jacobian) at t = " + std::to_string(current_time) +
@@ -903,18 +924,18 @@ namespace penetrator::solver
     });
 
     // The far soil beyond a dashpot boundary keeps carrying the initial stress.
-    typename Implementation::DistributedVector support(m.partitioner);
+    OrderIndependentSum support(m.partitioner, m.force_scale);
     for (const auto &point : m.collect_face_points(m.parameters.absorbing_boundary_ids))
       {
         const SymmetricTensor<2, 3> stress = geostatic(point.position);
         for (unsigned int v = 0; v < Implementation::n_vertices; ++v)
           for (unsigned int d = 0; d < dim; ++d)
-            support.local_element(point.dofs[v * dim + d]) +=
-                point.shape_value[v] * stress[d][d] * point.normal[d] * point.area;
+            support.add(point.dofs[v * dim + d], point.shape_value[v] * stress[d][d] * point.normal[d] * point.area);
       }
-    support.compress(VectorOperation::add);
+    support.compress();
+    support.throw_if_lost("a support force", m.communicator);
     for (unsigned int i = 0; i < m.n_owned_dofs; ++i)
-      m.support_force[i] = support.local_element(i);
+      m.support_force[i] = support.value(i);
     m.compute_accelerations_and_energies(0.0, false);
   }
 
@@ -1468,11 +1489,16 @@ namespace penetrator::solver
 
     Fingerprint constraints;
     constraints.add(m.constrained);
-    constraints.add(m.driven_dofs);
+    std::size_t n_driven_dofs = 0;
+    for (const auto &drive : m.drives)
+      {
+        constraints.add(drive.dofs);
+        n_driven_dofs += drive.dofs.size();
+      }
     signature.constraints = constraints.value();
     signature.n_tractions = m.tractions.size();
     signature.has_nodal_force_callback = static_cast<bool>(m.nodal_force_callback);
-    signature.n_driven_dofs = m.driven_dofs.size();
+    signature.n_driven_dofs = n_driven_dofs;
 
     BinaryWriter out;
     signature.write(out);
@@ -1488,8 +1514,10 @@ namespace penetrator::solver
 
     for (const double value : {m.current_time, m.previous_time_step, m.stable_step, m.initial_elastic_energy,
                                m.local_elastic_energy, m.local_plastic_work, m.pending_absorbed_energy,
-                               m.pending_step_change_energy, m.drive_reaction})
+                               m.pending_step_change_energy})
       out.value(value);
+    for (const auto &drive : m.drives)
+      out.value(drive.reaction);
     out.value<std::uint32_t>(m.steps);
     const EnergyBalance &e = m.energy;
     for (const double value :
@@ -1560,8 +1588,10 @@ namespace penetrator::solver
         in.string();
         for (double *value : {&m.current_time, &m.previous_time_step, &m.stable_step,
                               &m.initial_elastic_energy, &m.local_elastic_energy, &m.local_plastic_work,
-                              &m.pending_absorbed_energy, &m.pending_step_change_energy, &m.drive_reaction})
+                              &m.pending_absorbed_energy, &m.pending_step_change_energy})
           *value = in.value<double>();
+        for (auto &drive : m.drives)
+          drive.reaction = in.value<double>();
         m.steps = in.value<std::uint32_t>();
         EnergyBalance &e = m.energy;
         for (double *value :

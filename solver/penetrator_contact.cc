@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <cmath>
 #include <deal.II/base/mpi.h>
 #include <limits>
@@ -110,6 +111,8 @@ namespace penetrator::solver
     std::vector<Point<dim>> last_positions;
 
     Tensor<1, dim> force_on_body;
+    /// 2^-40 of the body's weight at 1 m/s^2 or more (a power of two), N: the resolution of the body's force.
+    double force_quantum;
     unsigned int n_active = 0;
     /// This rank's share; summed in energies().
     double local_friction = 0.0, local_stored = 0.0, local_work_on_soil = 0.0, local_penalty_update = 0.0;
@@ -134,6 +137,7 @@ namespace penetrator::solver
       , state(initial_state)
       , initial_tip_height(initial_state.position[dim - 1])
       , last_time(engine.time())
+      , force_quantum(std::ldexp(1.0, std::ilogb(body.mass * std::max(body.gravity, 1.0)) - 40))
   {
     parameters.check();
     geometry::require_in_range(cfl_safety_factor > 0.0 && cfl_safety_factor <= 1.0,
@@ -335,8 +339,11 @@ namespace penetrator::solver
     const double kt_ratio = m.parameters.tangential_penalty_ratio;
     const double tolerance = m.parameters.initial_penetration_tolerance;
 
-    // Forces on the body (dim), active nodes, nodes started inside: one reduction per step.
-    std::array<double, dim + 2> local_sums = {};
+    // Forces on the body (dim, in units of force_quantum), active nodes,
+    // nodes started inside: one reduction per step. Integers add exactly in
+    // any order, so the body moves bit for bit alike on any number of ranks
+    // (see OrderIndependentSum for why that matters here).
+    std::array<std::int64_t, dim + 2> local_sums = {};
     double deepest_start = 0.0;
     m.local_stored = 0.0;
     for (unsigned int i = 0; i < n_nodes; ++i)
@@ -362,7 +369,7 @@ namespace penetrator::solver
               }
             if (!m.checked_start && projection.signed_distance < -tolerance)
               {
-                local_sums[dim + 1] += 1.0;
+                local_sums[dim + 1] += 1;
                 deepest_start = std::max(deepest_start, -projection.signed_distance);
               }
           }
@@ -402,10 +409,10 @@ namespace penetrator::solver
             force = normal_force * normal + tangential;
             m.local_stored += 0.5 * kn * penetration * penetration + 0.5 * tangential.norm_square() / kt;
             m.penetration[i] = penetration;
-            local_sums[dim] += 1.0;
+            local_sums[dim] += 1;
             if (obstacle == Obstacle::penetrator)
               for (unsigned int d = 0; d < dim; ++d)
-                local_sums[d] -= force[d];
+                local_sums[d] -= std::llrint(force[d] / m.force_quantum);
           }
         else
           {
@@ -420,19 +427,19 @@ namespace penetrator::solver
         m.previous_force[i] = force;
       }
 
-    std::array<double, dim + 2> sums;
-    MPI_Allreduce(local_sums.data(), sums.data(), sums.size(), MPI_DOUBLE, MPI_SUM, m.communicator);
+    std::array<std::int64_t, dim + 2> sums;
+    MPI_Allreduce(local_sums.data(), sums.data(), sums.size(), MPI_INT64_T, MPI_SUM, m.communicator);
     if (!m.checked_start)
       {
         deepest_start = dealii::Utilities::MPI::max(deepest_start, m.communicator);
         m.checked_start = true;
-        m.throw_if_started_inside(static_cast<unsigned int>(sums[dim + 1] + 0.5), deepest_start);
+        m.throw_if_started_inside(static_cast<unsigned int>(sums[dim + 1]), deepest_start);
       }
 
     Tensor<1, dim> new_force;
     for (unsigned int d = 0; d < dim; ++d)
-      new_force[d] = sums[d];
-    m.n_active = static_cast<unsigned int>(sums[dim] + 0.5);
+      new_force[d] = static_cast<double>(sums[d]) * m.force_quantum;
+    m.n_active = static_cast<unsigned int>(sums[dim]);
     // Held directions do no work: displacement vanishes there.
     m.body_energies.work_on_body += 0.5 * ((m.force_on_body + new_force) * displacement);
     m.body_energies.body_gravity_work -= m.body.mass * m.body.gravity * displacement[dim - 1];
