@@ -6,10 +6,13 @@
 #include "geometry/soil_mesh.h"
 #include "solver/explicit_dynamics.h"
 #include "solver/penetrator_contact.h"
+#include "solver/penetrator_surface_output.h"
+#include "solver/plastic_zone.h"
 
 #include <algorithm>
 #include <cmath>
 #include <deal.II/distributed/tria.h>
+#include <filesystem>
 #include <sstream>
 #include <stdexcept>
 
@@ -48,6 +51,8 @@ namespace penetrator::impact
     std::unique_ptr<geometry::RigidSurface<2>> surface;
     std::unique_ptr<solver::ExplicitDynamics<2>> soil;
     std::unique_ptr<solver::PenetratorContact<2>> contact;
+    std::unique_ptr<solver::PenetratorSurfaceOutput<2>> penetrator_output;
+    std::unique_ptr<solver::PlasticZoneTable> plastic_zone_table;
     double weight_gravity; ///< gravity acting on the penetrator, m/s^2 (0 without Include weight)
   };
 
@@ -69,6 +74,7 @@ namespace penetrator::impact
                                           parameters.penetrator.total_length);
     penetrator_mesh = geometry::mesh_penetrator_meridian(shape, parameters.mesh.penetrator_surface_size);
     surface = std::make_unique<geometry::RigidSurface<2>>(penetrator_mesh);
+    penetrator_output = std::make_unique<solver::PenetratorSurfaceOutput<2>>(penetrator_mesh, communicator);
 
     solver::ExplicitDynamicsParameters engine = parameters.engine;
     engine.density = parameters.soil.density;
@@ -237,5 +243,12 @@ namespace penetrator::impact
                                              const double time_value)
   {
     impl->soil->write_output(directory, "solution", frame, time_value);
+    impl->penetrator_output->write(directory, "penetrator", frame, time_value, impl->contact->tip_height());
+    if (!impl->plastic_zone_table)
+      impl->plastic_zone_table = std::make_unique<solver::PlasticZoneTable>(
+          (std::filesystem::path(directory) / "plastic_zone_solver.csv").string(), impl->communicator);
+    impl->plastic_zone_table->add(time_value,
+                                  solver::measure_plastic_zone(*impl->soil, impl->parameters.output.plastic_strain_threshold,
+                                                               impl->contact->tip_height(), impl->communicator));
   }
 } // namespace penetrator::impact

@@ -70,7 +70,11 @@ namespace penetrator::impact
     BlowRecord strike(unsigned int blow, const std::function<void(double time_in_blow)> &frame_writer);
 
     double tip_depth() const;
-    /** Writes frame @p frame (soil and penetrator series) with time value @p time_value. */
+    /**
+     * Writes frame @p frame with time value @p time_value: the soil
+     * (solution.pvd), the penetrator surface at its position (penetrator.pvd),
+     * and the solver's plastic-zone measure as a row of plastic_zone_solver.csv.
+     */
     void write_frame(const std::string &directory, unsigned int frame, double time_value);
     /** Cells of the soil mesh. */
     unsigned long long n_cells() const;

@@ -148,6 +148,10 @@ namespace penetrator::impact
                         "--output-directory overrides it.");
       prm.declare_entry("Plot format", "png", Selection("png|svg|none"),
                         "Format of the depth-versus-impact plot made with gnuplot, or none for no plot.");
+      prm.declare_entry("Plastic strain threshold", "0.01", Double(),
+                        "Equivalent plastic strain above which a cell counts as part of the plastic zone in "
+                        "plastic_zone_solver.csv (and for scripts/paraview/plastic_zone.py). Unit: "
+                        "dimensionless. Range: (0, inf).");
       prm.leave_subsection();
     }
 
@@ -282,6 +286,8 @@ namespace penetrator::impact
       if (p.output.directory.empty())
         throw std::invalid_argument("Output/Output directory is empty: give a directory to write into");
       p.output.plot_format = prm.get("Plot format");
+      p.output.plastic_strain_threshold =
+          get_checked(prm, "Output", "Plastic strain threshold", "", positive());
     }
     {
       SubsectionScope scope(prm, "Parameter sweep");

@@ -55,6 +55,8 @@ namespace penetrator::impact
   {
     std::string directory;
     std::string plot_format; ///< "png", "svg" or "none"
+    /// Equivalent plastic strain above which soil counts as plastic zone (dimensionless).
+    double plastic_strain_threshold;
   };
 
   /** Subsection Parameter sweep: one scalar entry over a list of values. */

@@ -104,10 +104,17 @@ namespace
         EXPECT_EQ(row.at("blow"), blow);
         EXPECT_NEAR(two.rows[blow].at("depth_m"), row.at("depth_m"), 1e-8 * row.at("depth_m")) << blow;
         if (blow == 0)
-          continue;
+          {
+            previous_depth = row.at("depth_m");
+            continue;
+          }
         // The audit of the issue, per blow.
         EXPECT_LE(std::abs(row.at("energy_residual_J")), 0.02 * row.at("impact_energy_J")) << "blow " << blow;
-        EXPECT_NEAR(row.at("impact_energy_J"), 1.0, 1e-9);
+        // W less the kinetic energy of a penetrator 'at rest' whose velocity
+        // the blow replaces: below the rest velocity 0.01 m/s, 1/2 M v^2 <
+        // 2.1e-5 J, and the central-difference estimate 1/2 M v (v + dt a)
+        // adds the rattling on the penalty springs, a few times that.
+        EXPECT_NEAR(row.at("impact_energy_J"), 1.0, 1e-4);
         // The soil's strength stops the penetrator a little deeper each blow.
         EXPECT_GT(row.at("depth_m"), previous_depth);
         EXPECT_NEAR(row.at("increment_m"), row.at("depth_m") - previous_depth, 1e-12);
@@ -143,11 +150,9 @@ namespace
 
   TEST_F(BlowSequenceRun, ABlowThatDoesNotComeToRestStopsTheRunAndKeepsTheBlowsDone)
   {
-    // Without the weight the settling ends at once; a blow cannot end in 0.2 ms.
-    const RunResult result = run_file(
-        coarse_with("Impacts", "  set Include weight = false") +
-            coarse_with("Blow sequence", "  set Maximum blow duration = 2e-4\n  set Rest hold time = 1e-4"),
-        "restless");
+    // In this case the settling takes 0.16 s and the first blow, rebounds
+    // included, 0.55 s: a limit of 0.3 s lets the one through and stops the other.
+    const RunResult result = run_file(coarse_with("Blow sequence", "  set Maximum blow duration = 0.3"), "restless");
     EXPECT_NE(result.exit_status, 0);
     EXPECT_NE(result.standard_error.find("Blow sequence/Maximum blow duration"), std::string::npos)
         << result.standard_error;

@@ -288,10 +288,11 @@ TEST_F(PenetratorExecutable, PrintedDefaultsAreACompleteDocumentedParameterFile)
       else
         documentation.clear();
     }
-  // The seven subsections' 24 entries (update when entries are added).
-  EXPECT_EQ(entries, 24u);
+  // The thirteen subsections' 51 entries (update when entries are added).
+  EXPECT_EQ(entries, 51u);
   for (const char *subsection :
-       {"Penetrator", "Soil", "Environment", "Impacts", "Closed-form model", "Output", "Parameter sweep"})
+       {"Penetrator", "Soil", "Environment", "Impacts", "Closed-form model", "Output", "Parameter sweep",
+        "Soil domain", "Mesh", "Time stepping", "Boundary conditions", "Contact", "Blow sequence"})
     EXPECT_NE(printed.standard_output.find(std::string("subsection ") + subsection), std::string::npos)
         << subsection;
 

@@ -5,22 +5,21 @@ add_gtest(test_plastic_zone SOURCES test_plastic_zone.cc DEPENDS solver solver_t
 add_gtest(test_penetrator_surface_output SOURCES test_penetrator_surface_output.cc
   DEPENDS solver solver_test_main LABELS unit MPI_RANKS 2)
 
-add_project_executable(make_plastic_zone_run SOURCES make_plastic_zone_run.cc DEPENDS solver)
-
-# The run directory the ParaView checks read: any run directory with
-# solution.pvd, penetrator.pvd and plastic_zone_solver.csv written with the
-# same threshold, e.g. a short `penetrator` run instead of this driver's.
+# The run directory the ParaView checks read: a short `penetrator` run (two
+# blows of the coarse case), with solution.pvd, penetrator.pvd and the
+# solver's own plastic_zone_solver.csv for the same threshold.
 # The two ParaView tests take turns: two `xvfb-run -a` started at once can
 # pick the same display.
 set(PARAVIEW_TEST_RUN_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plastic_zone_run)
 set(PARAVIEW_TEST_THRESHOLD 0.01)
-set(PARAVIEW_TEST_BLOWS 0 1 2 3)
+set(PARAVIEW_TEST_BLOWS 0 1 2)
 
 add_test(NAME paraview_make_run
-  COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:make_plastic_zone_run>
-    ${PARAVIEW_TEST_RUN_DIRECTORY} ${PARAVIEW_TEST_THRESHOLD})
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/make_penetrator_run.sh $<TARGET_FILE:penetrator>
+    ${PROJECT_SOURCE_DIR}/parameter_files/coarse_five_blows.prm ${PARAVIEW_TEST_RUN_DIRECTORY}
+    ${PARAVIEW_TEST_THRESHOLD})
 set_tests_properties(paraview_make_run PROPERTIES
-  FIXTURES_SETUP paraview_run PROCESSORS 2 LABELS integration TIMEOUT 120
+  FIXTURES_SETUP paraview_run LABELS integration TIMEOUT 600
   ENVIRONMENT "${PENETRATOR_TEST_ENVIRONMENT}")
 
 add_test(NAME paraview_plastic_zone
