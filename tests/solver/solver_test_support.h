@@ -4,6 +4,10 @@
 #include "solver/explicit_dynamics_parameters.h"
 
 #include <cmath>
+#include <deal.II/base/point.h>
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/tria.h>
+#include <vector>
 
 namespace penetrator::solver::testing
 {
@@ -48,5 +52,20 @@ namespace penetrator::solver::testing
   namespace boundary
   {
     constexpr unsigned int axis = 0, outer = 1, bottom = 2, top = 3;
+  }
+
+  /**
+   * The axisymmetric half-space of the punch tests: the square [0, size] x
+   * [-size, 0] with the given radial cell sizes, mirrored downwards (fine at
+   * the surface), the bottom fixed and the far side on rollers.
+   */
+  inline void make_punch_half_space(dealii::Triangulation<2> &mesh, const std::vector<double> &radial,
+                                    const double size, ExplicitDynamicsParameters &parameters)
+  {
+    const std::vector<double> vertical(radial.rbegin(), radial.rend());
+    dealii::GridGenerator::subdivided_hyper_rectangle(mesh, {radial, vertical}, dealii::Point<2>(0.0, -size),
+                                                      dealii::Point<2>(size, 0.0), true);
+    parameters.fixed_boundary_ids = {boundary::bottom};
+    parameters.roller_boundary_ids = {boundary::outer};
   }
 } // namespace penetrator::solver::testing

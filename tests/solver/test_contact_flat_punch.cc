@@ -60,13 +60,9 @@ namespace
 TEST(ContactFlatPunch, StiffnessMatchesSneddon)
 {
   const std::vector<double> radial = cell_sizes();
-  const std::vector<double> vertical(radial.rbegin(), radial.rend());
   Triangulation<2> mesh;
-  GridGenerator::subdivided_hyper_rectangle(mesh, {radial, vertical}, Point<2>(0.0, -domain_size),
-                                            Point<2>(domain_size, 0.0), true);
   ExplicitDynamicsParameters parameters = support::undamped_parameters();
-  parameters.fixed_boundary_ids = {support::boundary::bottom};
-  parameters.roller_boundary_ids = {support::boundary::outer};
+  support::make_punch_half_space(mesh, radial, domain_size, parameters);
   ExplicitDynamics<2> engine(mesh, parameters, support::elastic_soil());
 
   const double nu = support::poissons_ratio, e = support::youngs_modulus;

@@ -46,13 +46,9 @@ namespace
 TEST(RigidPunch, SettlementMatchesSneddon)
 {
   const std::vector<double> radial = graded_steps(16, 1.2);
-  std::vector<double> vertical(radial.rbegin(), radial.rend()); // fine at the surface, z from -40 a to 0
   Triangulation<2> mesh;
-  GridGenerator::subdivided_hyper_rectangle(mesh, {radial, vertical}, Point<2>(0.0, -domain_size),
-                                            Point<2>(domain_size, 0.0), true);
   ExplicitDynamicsParameters parameters = support::undamped_parameters();
-  parameters.fixed_boundary_ids = {support::boundary::bottom};
-  parameters.roller_boundary_ids = {support::boundary::outer};
+  support::make_punch_half_space(mesh, radial, domain_size, parameters);
   ExplicitDynamics<2> engine(mesh, parameters, support::elastic_soil());
 
   // A smooth ramp (zero velocity and acceleration at both ends) over many
