@@ -17,6 +17,13 @@ namespace penetrator::geometry
     throw std::invalid_argument(message.str());
   }
 
+  std::string default_value_text(const double value)
+  {
+    std::ostringstream text;
+    text << value;
+    return text.str();
+  }
+
   std::string range_text(const char open, const double lower, const double upper, const char close,
                          const std::string &unit)
   {

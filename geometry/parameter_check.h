@@ -13,6 +13,13 @@ namespace penetrator::geometry
   void require_in_range(bool in_range, const std::string &name, double value, const std::string &unit,
                         const std::string &range);
 
+  /**
+   * A default value as a parameter file shows it, in the shortest form that
+   * reads back the same ("0.06", "1e-05"): for declarations whose defaults
+   * come from a struct's members.
+   */
+  std::string default_value_text(double value);
+
   /** The range text "(lower, upper) m" (or with other brackets) for messages. */
   std::string range_text(char open, double lower, double upper, char close, const std::string &unit);
 } // namespace penetrator::geometry

@@ -81,11 +81,10 @@ namespace penetrator::impact
           {
             const auto blow_start = clock::now();
             const auto sub_blow_frame = [&](const double time_in_blow) {
-              model.write_frame(directory.string(), frame++,
-                                blow - 1.0 + time_in_blow / sequence.maximum_blow_duration);
+              model.write_frame(frame++, blow - 1.0 + time_in_blow / sequence.maximum_blow_duration);
             };
             records.push_back(blow == 0 ? model.settle() : model.strike(blow, sub_blow_frame));
-            model.write_frame(directory.string(), frame++, blow);
+            model.write_frame(frame++, blow);
             write_results();
 
             const double wall = std::chrono::duration<double>(clock::now() - blow_start).count();

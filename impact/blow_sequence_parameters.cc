@@ -1,22 +1,12 @@
 #include "impact/blow_sequence_parameters.h"
 
+#include "geometry/parameter_check.h"
 #include "impact/parameter_range_check.h"
 
 #include <deal.II/base/parameter_handler.h>
-#include <sstream>
 
 namespace penetrator::impact
 {
-  namespace
-  {
-    std::string text_of(const double value)
-    {
-      std::ostringstream text;
-      text << value;
-      return text.str();
-    }
-  } // namespace
-
   void BlowSequenceParameters::declare_parameters(dealii::ParameterHandler &prm)
   {
     using dealii::Patterns::Bool;
@@ -28,17 +18,20 @@ namespace penetrator::impact
                       Bool(),
                       "Whether the run drives the finite-element penetrator blow by blow (false: the "
                       "closed-form model only, which takes a second).");
-    prm.declare_entry("Rest velocity", text_of(defaults.rest_velocity), Double(),
+    prm.declare_entry("Rest velocity", geometry::default_value_text(defaults.rest_velocity), Double(),
                       "A blow is over when the penetrator has moved slower than this, and the soil's kinetic "
                       "energy has stayed below its threshold, for the rest hold time. Unit: m/s. "
                       "Range: (0, inf).");
-    prm.declare_entry("Rest kinetic energy fraction", text_of(defaults.rest_kinetic_energy_fraction), Double(),
+    prm.declare_entry("Rest kinetic energy fraction",
+                      geometry::default_value_text(defaults.rest_kinetic_energy_fraction), Double(),
                       "Threshold of the soil's kinetic energy for rest, as a fraction of the impact energy "
                       "W. Unit: dimensionless. Range: (0, 1).");
-    prm.declare_entry("Rest hold time", text_of(defaults.rest_hold_time), Double(),
-                      "How long the kinetic energy must stay below its threshold before the blow counts as "
-                      "over; longer than the penetrator's oscillation period on the soil. Unit: s. Range: (0, inf).");
-    prm.declare_entry("Maximum blow duration", text_of(defaults.maximum_blow_duration), Double(),
+    prm.declare_entry(
+        "Rest hold time", geometry::default_value_text(defaults.rest_hold_time), Double(),
+        "How long the kinetic energy must stay below its threshold before the blow counts as "
+        "over; longer than the penetrator's oscillation period on the soil. Unit: s. Range: (0, inf).");
+    prm.declare_entry("Maximum blow duration", geometry::default_value_text(defaults.maximum_blow_duration),
+                      Double(),
                       "Simulated time after which a blow that has not come to rest stops the run with an "
                       "error (the blows done are kept). Unit: s. Range: (0, inf).");
     prm.declare_entry("Frames per blow", std::to_string(defaults.frames_per_blow), Integer(1),
@@ -46,7 +39,8 @@ namespace penetrator::impact
                       "up to n - 1 frames during the blow, one every Sub-blow frame interval. Their time "
                       "value is k - 1 + t / Maximum blow duration for blow k, t the time since the blow. "
                       "Range: [1, inf).");
-    prm.declare_entry("Sub-blow frame interval", text_of(defaults.sub_blow_frame_interval), Double(),
+    prm.declare_entry("Sub-blow frame interval",
+                      geometry::default_value_text(defaults.sub_blow_frame_interval), Double(),
                       "Simulated time between the frames written during a blow. Unit: s. Range: (0, inf).");
     prm.leave_subsection();
   }

@@ -75,11 +75,12 @@ namespace penetrator::impact
     penetrator_mesh = geometry::mesh_penetrator_meridian(shape, parameters.mesh.penetrator_surface_size);
     surface = std::make_unique<geometry::RigidSurface<2>>(penetrator_mesh);
     penetrator_output = std::make_unique<solver::PenetratorSurfaceOutput<2>>(penetrator_mesh, communicator);
+    plastic_zone_table = std::make_unique<solver::PlasticZoneTable>(
+        (std::filesystem::path(parameters.output.directory) / "plastic_zone_solver.csv").string(),
+        communicator);
 
-    solver::ExplicitDynamicsParameters engine = parameters.engine;
-    engine.density = parameters.soil.density;
-    engine.gravity = parameters.gravity;
-    soil = std::make_unique<solver::ExplicitDynamics<2>>(triangulation, engine, parameters.soil.mohr_coulomb);
+    soil = std::make_unique<solver::ExplicitDynamics<2>>(triangulation, parameters.engine,
+                                                         parameters.soil.mohr_coulomb);
     const double k0 = 1.0 - std::sin(parameters.soil.mohr_coulomb.friction_angle);
     soil->set_geostatic_stress(k0);
 
@@ -90,7 +91,7 @@ namespace penetrator::impact
     start.position[1] = -parameters.impacts.initial_embedment;
     contact = std::make_unique<solver::PenetratorContact<2>>(
         *soil, communicator, *surface, parameters.soil_domain.guide_rod_radius, parameters.contact,
-        parameters.soil.interface_friction_angle, engine.cfl_safety_factor, body, start);
+        parameters.soil.interface_friction_angle, parameters.engine.cfl_safety_factor, body, start);
   }
 
   double FiniteElementPenetration::Implementation::kinetic_energy() const
@@ -128,7 +129,7 @@ namespace penetrator::impact
     const double start_time = soil->time();
     contact->update_penalty();
 
-    // The global sums of the rest test cost a reduction; every few steps is enough.
+    // The soil's kinetic energy is sampled every few steps: the hold time spans hundreds.
     constexpr unsigned int steps_between_rest_tests = 10;
     unsigned int steps = 0, frames_written = 0;
     double peak_force = 0.0;
@@ -143,7 +144,8 @@ namespace penetrator::impact
         // A rebounding penetrator flies clear of a soil at rest: its flight is
         // exact without stepping the soil (PenetratorContact::fly_freely).
         if (force == 0.0 && soil->energy_balance().kinetic < rest_energy)
-          flight_time += contact->fly_freely(sequence.maximum_blow_duration - (soil->time() - start_time) - flight_time);
+          flight_time +=
+              contact->fly_freely(sequence.maximum_blow_duration - (soil->time() - start_time) - flight_time);
         const double time_in_blow = soil->time() - start_time + flight_time;
 
         if (frame_writer && frames_written + 1 < sequence.frames_per_blow &&
@@ -154,8 +156,7 @@ namespace penetrator::impact
           }
 
         // At rest: the penetrator slower than the rest velocity at every step
-        // of the hold time, and the soil's kinetic energy below its threshold
-        // (a global sum, so tested every few steps).
+        // of the hold time, and the soil's kinetic energy below its threshold.
         if (std::abs(contact->axial_velocity()) >= sequence.rest_velocity)
           quiet_since = -1.0;
         else if (steps % steps_between_rest_tests == 0)
@@ -239,16 +240,14 @@ namespace penetrator::impact
     return impl->triangulation.n_global_active_cells();
   }
 
-  void FiniteElementPenetration::write_frame(const std::string &directory, const unsigned int frame,
-                                             const double time_value)
+  void FiniteElementPenetration::write_frame(const unsigned int frame, const double time_value)
   {
-    impl->soil->write_output(directory, "solution", frame, time_value);
-    impl->penetrator_output->write(directory, "penetrator", frame, time_value, impl->contact->tip_height());
-    if (!impl->plastic_zone_table)
-      impl->plastic_zone_table = std::make_unique<solver::PlasticZoneTable>(
-          (std::filesystem::path(directory) / "plastic_zone_solver.csv").string(), impl->communicator);
-    impl->plastic_zone_table->add(time_value,
-                                  solver::measure_plastic_zone(*impl->soil, impl->parameters.output.plastic_strain_threshold,
-                                                               impl->contact->tip_height(), impl->communicator));
+    impl->soil->write_output(impl->parameters.output.directory, "solution", frame, time_value);
+    impl->penetrator_output->write(impl->parameters.output.directory, "penetrator", frame, time_value,
+                                   impl->contact->tip_height());
+    impl->plastic_zone_table->add(
+        time_value,
+        solver::measure_plastic_zone(*impl->soil, impl->parameters.output.plastic_strain_threshold,
+                                     impl->contact->tip_height(), impl->communicator));
   }
 } // namespace penetrator::impact

@@ -6,7 +6,6 @@
 #include <functional>
 #include <memory>
 #include <mpi.h>
-#include <string>
 
 namespace penetrator::impact
 {
@@ -71,11 +70,12 @@ namespace penetrator::impact
 
     double tip_depth() const;
     /**
-     * Writes frame @p frame with time value @p time_value: the soil
+     * Writes frame @p frame with time value @p time_value into
+     * Output/Output directory: the soil
      * (solution.pvd), the penetrator surface at its position (penetrator.pvd),
      * and the solver's plastic-zone measure as a row of plastic_zone_solver.csv.
      */
-    void write_frame(const std::string &directory, unsigned int frame, double time_value);
+    void write_frame(unsigned int frame, double time_value);
     /** Cells of the soil mesh. */
     unsigned long long n_cells() const;
 

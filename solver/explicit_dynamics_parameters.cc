@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/utilities.h>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -34,24 +33,22 @@ namespace penetrator::solver
                                                       const ExplicitDynamicsParameters &defaults)
   {
     using dealii::Patterns::Bool;
-    const auto number = [](const double value) {
-      std::ostringstream text;
-      text << value;
-      return text.str();
-    };
     using dealii::Patterns::Double;
     using dealii::Patterns::Integer;
     using dealii::Patterns::List;
     prm.enter_subsection("Time stepping");
-    prm.declare_entry("CFL safety factor", number(defaults.cfl_safety_factor), Double(0.0, 1.0),
+    prm.declare_entry("CFL safety factor", geometry::default_value_text(defaults.cfl_safety_factor),
+                      Double(0.0, 1.0),
                       "Time step as a fraction of the central-difference stability limit, estimated at "
                       "every quadrature point of the current mesh from the P-wave speed and the size of the "
                       "strain-displacement operator (the in-plane gradients and, in axisymmetry, the hoop "
                       "term N/r); dimensionless, in (0, 1].");
-    prm.declare_entry("Linear bulk viscosity", number(defaults.linear_bulk_viscosity), Double(0.0),
+    prm.declare_entry("Linear bulk viscosity", geometry::default_value_text(defaults.linear_bulk_viscosity),
+                      Double(0.0),
                       "Coefficient of the bulk viscosity pressure linear in the volumetric strain rate; "
                       "dimensionless, >= 0 (0 switches it off).");
-    prm.declare_entry("Quadratic bulk viscosity", number(defaults.quadratic_bulk_viscosity), Double(0.0),
+    prm.declare_entry("Quadratic bulk viscosity",
+                      geometry::default_value_text(defaults.quadratic_bulk_viscosity), Double(0.0),
                       "Coefficient of the bulk viscosity pressure quadratic in the volumetric strain rate; "
                       "dimensionless, >= 0 (0 switches it off).");
     prm.declare_entry("Mean dilatation", defaults.mean_dilatation ? "true" : "false", Bool(),
