@@ -32,8 +32,9 @@ namespace
   // axial, sigma_3 the confining pressure); (3) the flow rule on the
   // triaxial-compression edge: at constant stress the plastic volumetric
   // strain grows with the axial strain as d eps_v / (-d eps_axial) =
-  // 2 sin(psi) / (1 - sin(psi)) (dilation positive). Tolerances are round-off
-  // of a few thousand increments of stresses of order 1e5 Pa (relative 1e-9).
+  // 2 sin(psi) / (1 - sin(psi)) (dilation positive); (4) the plastic work of
+  // that flow in closed form (see below). Tolerances are round-off of a few
+  // thousand increments of stresses of order 1e5 Pa (relative 1e-9).
   TEST_P(DrainedTriaxialCompression, FailureStressAndDilatancy)
   {
     const TriaxialCase c = GetParam();
@@ -62,9 +63,10 @@ namespace
     // Load until well past failure, never exceeding the failure stress.
     double largest_axial_compression = 0.0;
     unsigned int n_steps = 1;
+    StressUpdateResult onset;
     while (n_steps < 20000 && !driver.state().yielded_in_step)
       {
-        driver.apply_triaxial_step(step, -c.confining_pressure);
+        onset = driver.apply_triaxial_step(step, -c.confining_pressure);
         ++n_steps;
         largest_axial_compression = std::max(largest_axial_compression, -driver.state().stress[1][1]);
       }
@@ -83,13 +85,44 @@ namespace
     // Plastic flow at constant stress over further steps.
     const double volumetric_before = driver.state().plastic_volumetric_strain;
     const unsigned int n_plastic_steps = 100;
+    double dissipation = 0.0;
     for (unsigned int i = 0; i < n_plastic_steps; ++i)
-      driver.apply_triaxial_step(step, -c.confining_pressure);
+      dissipation += driver.apply_triaxial_step(step, -c.confining_pressure).plastic_dissipation;
     const double dilatancy_ratio =
         (driver.state().plastic_volumetric_strain - volumetric_before) / (-step * n_plastic_steps);
     const double sin_psi = std::sin(p.dilatancy_angle);
     EXPECT_NEAR(dilatancy_ratio, 2.0 * sin_psi / (1.0 - sin_psi), 1e-9);
-    EXPECT_GT(result.plastic_dissipation, 0.0);
+
+    // Oracle (4): at constant stress the elastic strain is constant, so the
+    // plastic strain increment is the whole one: axially the prescribed step,
+    // and, by the flow rule on the edge (oracle 3), d eps_v = -step 2 sin(psi)
+    // / (1 - sin(psi)) = -step (N_psi - 1) shared equally by the radial and
+    // hoop directions, each -step N_psi / 2 (tension positive). With the
+    // stress (-sigma_3, -sigma_1, -sigma_3) of the edge the plastic work per
+    // unit volume and step is
+    //   w = -sigma_1 step + 2 (-sigma_3) (-step N_psi / 2) = -step (sigma_1 - N_psi sigma_3),
+    // positive since N_psi <= N_phi. It holds for the end-of-step stress and
+    // for the midpoint stress alike, the two being equal at steady flow.
+    // Tolerance: the stress is steady to the driver's lateral tolerance of
+    // 1e-12 of the stresses, whose elastic strain changes telescope over the
+    // steps, and each plastic strain comes from a corrector of E |step| =
+    // 200 Pa taken from stresses of 1e5 Pa (a relative error of some 1e-13,
+    // 2e-13 measured); relative 1e-10 leaves a margin of several hundred.
+    const double n_psi = (1.0 + sin_psi) / (1.0 - sin_psi);
+    const double work_per_step = -step * (failure_stress - n_psi * c.confining_pressure);
+    ASSERT_GT(work_per_step, 0.0) << "test construction";
+    EXPECT_NEAR(dissipation, n_plastic_steps * work_per_step, 1e-10 * n_plastic_steps * work_per_step);
+
+    // Across the onset of yield at most the whole step is plastic: axially
+    // step minus the elastic part d sigma_zz / E, of the same sign (all of it
+    // when the elastic branch ends exactly at failure, as for c = 0 here),
+    // with the lateral parts in the flow-rule proportion. The work of that
+    // step lies in (0, w] (for the midpoint stress too, whose axial
+    // compression is within E |step| = 200 Pa of the failure stress and so
+    // above N_psi sigma_3 in these soils); tolerance as above.
+    EXPECT_EQ(onset.return_type, ReturnType::compression_edge);
+    EXPECT_GT(onset.plastic_dissipation, 0.0);
+    EXPECT_LE(onset.plastic_dissipation, work_per_step * (1.0 + 1e-10));
   }
 
   INSTANTIATE_TEST_SUITE_P(Soils, DrainedTriaxialCompression,
