@@ -252,6 +252,75 @@ namespace
         }
     }
 
+    /**
+     * The consistency condition of the return that gave stress: a plastic
+     * stress lies ON every plane of the feature its type names (the main plane
+     * f_a = N_phi s_1 - s_3 - 2 c sqrt(N_phi) and, on the edges, f_b
+     * (s_2 major) or f_c (s_2 minor), at the apex all six orderings, and the
+     * cut-off planes s_i - T), not merely inside. An elastic trial is left
+     * unchanged, which expect_flow_rule() checks exactly.
+     *
+     * Tolerance: each returned principal stress is a few operations on values
+     * of at most the scale S = |s_1| + |s_2| + |s_3| + 2 c sqrt(N_phi) of the
+     * trial, so it carries an error of a few ulp of S; a plane value
+     * multiplies one of them by N_phi (< 6 for phi <= 45 degrees), which gives
+     * some 1e-15 S (at most 9e-16 S measured over these samples). 1e-13 S
+     * leaves a margin of a hundred and is still some 1e7 times below the
+     * error of a return stopped 1e-6 (relative) short of the surface.
+     */
+    void expect_on_active_planes(const Vector3 &trial, const Vector3 &stress, const ReturnType type) const
+    {
+      SCOPED_TRACE(to_string(type));
+      std::vector<std::pair<unsigned int, unsigned int>> shear_planes;
+      std::vector<unsigned int> cutoff_planes;
+      switch (type)
+        {
+        case ReturnType::elastic:
+          return;
+        case ReturnType::main_plane:
+          shear_planes = {{0, 2}};
+          break;
+        case ReturnType::compression_edge:
+          shear_planes = {{0, 2}, {1, 2}};
+          break;
+        case ReturnType::extension_edge:
+          shear_planes = {{0, 2}, {0, 1}};
+          break;
+        case ReturnType::apex:
+          shear_planes = {{0, 1}, {0, 2}, {1, 0}, {1, 2}, {2, 0}, {2, 1}};
+          break;
+        case ReturnType::tension_plane:
+          cutoff_planes = {0};
+          break;
+        case ReturnType::tension_edge:
+          cutoff_planes = {0, 1};
+          break;
+        case ReturnType::tension_corner:
+          cutoff_planes = {0, 1, 2};
+          break;
+        case ReturnType::shear_tension_edge:
+          shear_planes = {{0, 2}};
+          cutoff_planes = {0};
+          break;
+        case ReturnType::shear_tension_compression_corner:
+          shear_planes = {{0, 2}, {1, 2}};
+          cutoff_planes = {0, 1};
+          break;
+        case ReturnType::shear_tension_extension_corner:
+          shear_planes = {{0, 2}, {0, 1}};
+          cutoff_planes = {0};
+          break;
+        }
+      const double scale = std::abs(trial[0]) + std::abs(trial[1]) + std::abs(trial[2]) + cohesion_term;
+      const double tolerance = 1e-13 * scale;
+      for (const auto &[major, minor] : shear_planes)
+        // The yield plane of this ordering has the gradient of the potential with N_phi for N_psi.
+        EXPECT_NEAR(dot(potential_gradient(n_phi, major, minor), stress) - cohesion_term, 0.0, tolerance)
+            << "shear plane (" << major << ", " << minor << ")";
+      for (const unsigned int i : cutoff_planes)
+        EXPECT_NEAR(stress[i] - model->tension_cutoff(), 0.0, tolerance) << "cut-off plane " << i;
+    }
+
     /** The reference soil (non-associated) and the same with associated flow. */
     static std::vector<MohrCoulombParameters> both_flow_rules()
     {
@@ -366,9 +435,12 @@ namespace
                                ReturnType::extension_edge, ReturnType::apex});
   }
 
-  // Oracle: the flow rule. For random trial stresses with non-associated flow
-  // the plastic strain increment of every return must lie in the cone of the
-  // potential gradients of the planes active at the returned point.
+  // Oracles: the flow rule and the consistency condition. For random trial
+  // stresses with non-associated flow the plastic strain increment of every
+  // return must lie in the cone of the potential gradients of the planes
+  // active at the returned point, and the returned stress on each of those
+  // planes (tolerance: see expect_on_active_planes); an elastic trial must
+  // come back unchanged.
   TEST_F(ReturnMappingTest, NonAssociatedFlowFollowsPotentialGradients)
   {
     set_up(soil_with_angles(40.0, 10.0));
@@ -377,6 +449,7 @@ namespace
           EXPECT_LE(static_cast<unsigned int>(type), 4u)
               << "a cut-off return without a cut-off below the apex";
           expect_flow_rule(trial, stress, type);
+          expect_on_active_planes(trial, stress, type);
         });
     expect_all_occurred(seen, {ReturnType::elastic, ReturnType::main_plane, ReturnType::compression_edge,
                                ReturnType::extension_edge, ReturnType::apex});
@@ -506,9 +579,10 @@ namespace
     EXPECT_LT(n_accepted, n_admissible);
   }
 
-  // Oracle: the flow rule (expect_flow_rule) with non-associated shear and
-  // the cut-off below the apex, for random trial stresses that reach every
-  // cut-off feature.
+  // Oracles: the flow rule (expect_flow_rule) and the consistency condition
+  // (expect_on_active_planes: on the shear and cut-off planes of the feature)
+  // with non-associated shear and the cut-off below the apex, for random
+  // trial stresses that reach every cut-off feature.
   TEST_F(ReturnMappingTest, NonAssociatedFlowWithTensionCutOff)
   {
     MohrCoulombParameters parameters = soil_with_angles(40.0, 10.0);
@@ -518,6 +592,7 @@ namespace
         5, -60.0e3, 60.0e3, 2000, [this](const Vector3 &trial, const Vector3 &stress, ReturnType type) {
           EXPECT_NE(type, ReturnType::apex) << "the apex lies beyond the cut-off";
           expect_flow_rule(trial, stress, type);
+          expect_on_active_planes(trial, stress, type);
         });
     expect_all_occurred(seen, {ReturnType::main_plane, ReturnType::tension_plane, ReturnType::tension_edge,
                                ReturnType::tension_corner, ReturnType::shear_tension_edge,
