@@ -6,6 +6,7 @@ add_gtest(geometry_unit_tests
     soil_mesh_test.cc
     bad_input_test.cc
     geo_files_test.cc
+    cell_quality_test.cc
   DEPENDS geometry GTest::gtest_main
   LABELS unit
   TIMEOUT 120)
