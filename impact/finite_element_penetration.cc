@@ -1,9 +1,9 @@
 #include "impact/finite_element_penetration.h"
 
-#include "geometry/mesh_quality.h"
 #include "geometry/penetrator_surface_mesh.h"
 #include "geometry/rigid_surface.h"
 #include "geometry/soil_mesh.h"
+#include "solver/current_mesh_quality.h"
 #include "solver/explicit_dynamics.h"
 #include "solver/penetrator_contact.h"
 #include "solver/penetrator_surface_output.h"
@@ -200,7 +200,9 @@ namespace penetrator::impact
                               record.elastic_energy_change + record.kinetic_energy_change);
     record.simulated_time = soil->time() - start_time + flight_time;
     record.steps = steps;
-    record.min_scaled_jacobian = geometry::compute_mesh_quality(triangulation).min_scaled_jacobian;
+    const geometry::MeshQuality quality = solver::compute_current_mesh_quality(*soil, communicator);
+    record.min_scaled_jacobian = quality.min_scaled_jacobian;
+    record.max_aspect_ratio = quality.max_aspect_ratio;
     return record;
   }
 
@@ -233,6 +235,11 @@ namespace penetrator::impact
   double FiniteElementPenetration::tip_depth() const
   {
     return -impl->contact->tip_height();
+  }
+
+  double FiniteElementPenetration::stable_time_step() const
+  {
+    return impl->soil->stable_time_step();
   }
 
   unsigned long long FiniteElementPenetration::n_cells() const

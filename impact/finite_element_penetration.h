@@ -37,7 +37,10 @@ namespace penetrator::impact
     double energy_residual = 0.0;
     double simulated_time = 0.0; ///< s
     unsigned int steps = 0;
-    double min_scaled_jacobian = 0.0; ///< of the soil mesh at rest
+    /// Of the soil mesh in its current (deformed) configuration at rest
+    /// (solver::compute_current_mesh_quality).
+    double min_scaled_jacobian = 0.0;
+    double max_aspect_ratio = 0.0; ///< of the same mesh, longest over shortest cell edge
   };
 
   /**
@@ -76,6 +79,8 @@ namespace penetrator::impact
      * and the solver's plastic-zone measure as a row of plastic_zone_solver.csv.
      */
     void write_frame(unsigned int frame, double time_value);
+    /** Stable time step of the soil's current mesh, s (the engine's, safety factor included). */
+    double stable_time_step() const;
     /** Cells of the soil mesh. */
     unsigned long long n_cells() const;
 

@@ -2,6 +2,7 @@ add_project_library(solver
   SOURCES
     atomic_file.cc
     contact_parameters.cc
+    current_mesh_quality.cc
     binary_record.cc
     checkpoint_directory.cc
     explicit_dynamics.cc

@@ -41,3 +41,5 @@ add_gtest(test_checkpoint_engine SOURCES test_checkpoint_engine.cc DEPENDS solve
 add_gtest(test_checkpoint_engine_mpi SOURCES test_checkpoint_engine_mpi.cc DEPENDS solver solver_test_main LABELS unit MPI_RANKS 2 TIMEOUT 120)
 add_gtest(test_checkpoint_directory SOURCES test_checkpoint_directory.cc DEPENDS solver GTest::gtest_main LABELS unit)
 add_gtest(test_checkpoint_kill SOURCES test_checkpoint_kill.cc DEPENDS solver GTest::gtest LABELS unit)
+add_gtest(test_current_mesh_quality SOURCES test_current_mesh_quality.cc DEPENDS solver solver_test_main LABELS unit
+  MPI_RANKS 2 TIMEOUT 60)
