@@ -47,10 +47,12 @@ namespace penetrator::impact
         line << ", about " << duration_text(seconds_left) << " left";
       log << line.str() << std::endl;
     }
+
   } // namespace
 
-  void run_blow_sequence(const RunParameters &parameters, const std::vector<ImpactRecord> &closed_form,
-                         MPI_Comm communicator, std::ostream &log)
+  void run_blow_sequence(const RunParameters &parameters, const ClosedFormPenetrationModel &closed_form_model,
+                         const std::vector<ImpactRecord> &closed_form, MPI_Comm communicator,
+                         std::ostream &log)
   {
     using clock = std::chrono::steady_clock;
     const bool is_root = dealii::Utilities::MPI::this_mpi_process(communicator) == 0;
@@ -63,13 +65,16 @@ namespace penetrator::impact
         << dealii::Utilities::MPI::n_mpi_processes(communicator) << " MPI rank(s))" << std::endl;
 
     std::vector<BlowRecord> records;
+    // The closed-form curve from the FE settled depth, once blow 0 is done.
+    std::vector<ImpactRecord> closed_form_from_fe_start;
     unsigned int frame = 0;
     std::string plot_message;
     const auto write_results = [&] {
       if (!is_root)
         return;
       write_depth_vs_impact_csv((directory / "depth_vs_impact.csv").string(), records);
-      write_comparison_csv((directory / "comparison.csv").string(), records, closed_form);
+      write_comparison_csv((directory / "comparison.csv").string(), records, closed_form,
+                           closed_form_from_fe_start);
       plot_message = plot_depth_curve(directory.string(), parameters.output.plot_format, true);
     };
 
@@ -84,6 +89,9 @@ namespace penetrator::impact
               model.write_frame(frame++, blow - 1.0 + time_in_blow / sequence.maximum_blow_duration);
             };
             records.push_back(blow == 0 ? model.settle() : model.strike(blow, sub_blow_frame));
+            if (blow == 0)
+              closed_form_from_fe_start = closed_form_from_finite_element_start(
+                  closed_form_model, records.front(), parameters.impacts.impact_energy, n_blows);
             model.write_frame(frame++, blow);
             write_results();
 

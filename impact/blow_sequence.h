@@ -13,7 +13,9 @@ namespace penetrator::impact
    * The finite-element run of a parameter file: settles the penetrator
    * under its weight, strikes it Impacts/Number of impacts times, and after
    * every blow rewrites depth_vs_impact.csv, comparison.csv (against
-   * @p closed_form) and the plot, and writes the ParaView frame(s), so that
+   * @p closed_form, the closed-form curve of the run, and against the curve
+   * @p closed_form_model gives from the FE settled depth) and the plot, and
+   * writes the ParaView frame(s), so that
    * whatever stops the run the blows done are on disk. Reports progress
    * (blow k of N, depth, time per blow, estimated time left) on @p log, which
    * only rank 0 writes to.
@@ -22,6 +24,8 @@ namespace penetrator::impact
    * element) is rethrown, naming the blow, after the blows done are written.
    * Collective over @p communicator.
    */
-  void run_blow_sequence(const RunParameters &parameters, const std::vector<ImpactRecord> &closed_form,
-                         MPI_Comm communicator, std::ostream &log);
+  void run_blow_sequence(const RunParameters &parameters, const ClosedFormPenetrationModel &closed_form_model,
+                         const std::vector<ImpactRecord> &closed_form, MPI_Comm communicator,
+                         std::ostream &log);
+
 } // namespace penetrator::impact

@@ -38,6 +38,9 @@ namespace penetrator::impact
     /** Writes the results into the output directory, which must exist. */
     void write(std::ostream &log) const;
 
+    /** The run's closed-form model, e.g. to start its curve from another depth. */
+    const ClosedFormPenetrationModel &model() const { return model_; }
+
     /** The depth after each blow, 0 to Impacts/Number of impacts. */
     const std::vector<ImpactRecord> &impact_records() const { return records_; }
 

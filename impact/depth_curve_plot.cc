@@ -55,7 +55,10 @@ namespace penetrator::impact
           << "title 'closed-form soil-failure model'";
       if (with_finite_element_curve)
         out << ", \\\n     'depth_vs_impact.csv' using 1:($2*1000) skip 1 with linespoints pt 5 ps 0.5 lw 2 "
-            << "title 'finite-element model'";
+            << "title 'finite-element model', \\\n"
+            // Column 5 of comparison.csv: closed_form_from_fe_start_depth_m.
+            << "     'comparison.csv' using 1:($5*1000) skip 1 with linespoints pt 9 ps 0.5 lw 2 dt 2 "
+            << "title 'closed-form model started from the finite-element settled depth'";
       out << "\n";
     });
 

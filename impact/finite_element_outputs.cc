@@ -12,28 +12,41 @@ namespace penetrator::impact
       out.precision(12);
       out << "blow,depth_m,increment_m,peak_force_N,plastic_work_J,friction_work_J,absorbed_J,"
              "energy_residual_J,impact_energy_J,elastic_energy_change_J,kinetic_energy_change_J,"
-             "gravity_work_J,viscous_work_J,simulated_time_s,steps,min_scaled_jacobian\n";
+             "gravity_work_J,viscous_work_J,simulated_time_s,steps,min_scaled_jacobian,max_aspect_ratio\n";
       for (const BlowRecord &r : records)
         out << r.blow << ',' << r.depth << ',' << r.increment << ',' << r.peak_force << ',' << r.plastic_work
             << ',' << r.friction_work << ',' << r.absorbed << ',' << r.energy_residual << ','
             << r.impact_energy << ',' << r.elastic_energy_change << ',' << r.kinetic_energy_change << ','
             << r.gravity_work << ',' << r.viscous_work << ',' << r.simulated_time << ',' << r.steps << ','
-            << r.min_scaled_jacobian << '\n';
+            << r.min_scaled_jacobian << ',' << r.max_aspect_ratio << '\n';
     });
   }
 
+  std::vector<ImpactRecord> closed_form_from_finite_element_start(const ClosedFormPenetrationModel &model,
+                                                                  const BlowRecord &settling,
+                                                                  const double impact_energy,
+                                                                  const unsigned int number_of_impacts)
+  {
+    return model.impact_sequence(settling.depth, impact_energy, number_of_impacts);
+  }
+
   void write_comparison_csv(const std::string &path, const std::vector<BlowRecord> &finite_element,
-                            const std::vector<ImpactRecord> &closed_form)
+                            const std::vector<ImpactRecord> &closed_form,
+                            const std::vector<ImpactRecord> &closed_form_from_fe_start)
   {
     solver::write_file_atomically(path, [&](std::ostream &out) {
       out.precision(12);
-      out << "blow,fe_depth_m,closed_form_depth_m,ratio\n";
+      out << "blow,fe_depth_m,closed_form_depth_m,ratio,closed_form_from_fe_start_depth_m,fe_increment_m,"
+             "closed_form_increment_from_fe_start_m,increment_ratio\n";
       for (const BlowRecord &fe : finite_element)
         {
-          if (fe.blow == 0 || fe.blow >= closed_form.size())
+          if (fe.blow == 0 || fe.blow >= closed_form.size() || fe.blow >= closed_form_from_fe_start.size())
             continue;
           const double reference = closed_form[fe.blow].depth;
-          out << fe.blow << ',' << fe.depth << ',' << reference << ',' << fe.depth / reference << '\n';
+          const ImpactRecord &shifted = closed_form_from_fe_start[fe.blow];
+          out << fe.blow << ',' << fe.depth << ',' << reference << ',' << fe.depth / reference << ','
+              << shifted.depth << ',' << fe.increment << ',' << shifted.increment << ','
+              << fe.increment / shifted.increment << '\n';
         }
     });
   }

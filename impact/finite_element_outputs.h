@@ -13,14 +13,36 @@ namespace penetrator::impact
    * friction_work_J,absorbed_J,energy_residual_J, then the audit's other
    * terms (impact_energy_J,elastic_energy_change_J,kinetic_energy_change_J,
    * gravity_work_J,viscous_work_J) and simulated_time_s,steps,
-   * min_scaled_jacobian. Blow 0 is the settling under the weight.
+   * min_scaled_jacobian,max_aspect_ratio (of the soil mesh in its current,
+   * deformed configuration at rest). Blow 0 is the settling under the weight.
    */
   void write_depth_vs_impact_csv(const std::string &path, const std::vector<BlowRecord> &records);
 
   /**
-   * comparison.csv: blow,fe_depth_m,closed_form_depth_m,ratio (FE over
-   * closed form) for the blows both models have, from blow 1.
+   * The closed-form curve started where the finite-element model starts its
+   * blows: D_0 = the FE settled depth @p settling.depth (blow 0 of the FE
+   * run) instead of max(initial embedment, D_s), then
+   * D_N = G^{-1}(G(D_0) + N W) for N = 1..@p number_of_impacts. Both models
+   * then begin the blows from the same depth, so their increments compare
+   * like with like.
+   */
+  std::vector<ImpactRecord> closed_form_from_finite_element_start(const ClosedFormPenetrationModel &model,
+                                                                  const BlowRecord &settling,
+                                                                  double impact_energy,
+                                                                  unsigned int number_of_impacts);
+
+  /**
+   * comparison.csv, one row per blow both models have, from blow 1:
+   * - blow,fe_depth_m,closed_form_depth_m,ratio: the FE depth, the closed-form
+   *   depth of closed_form.csv (from its own D_0) and FE over closed form;
+   * - closed_form_from_fe_start_depth_m: the closed-form depth of
+   *   @p closed_form_from_fe_start (closed_form_from_finite_element_start);
+   * - fe_increment_m, closed_form_increment_from_fe_start_m: the depth gained
+   *   by this blow in the FE run and in that shifted closed-form curve;
+   * - increment_ratio: FE increment over the shifted closed-form increment.
+   * @p closed_form_from_fe_start may be empty (the FE settling not done): no rows.
    */
   void write_comparison_csv(const std::string &path, const std::vector<BlowRecord> &finite_element,
-                            const std::vector<ImpactRecord> &closed_form);
+                            const std::vector<ImpactRecord> &closed_form,
+                            const std::vector<ImpactRecord> &closed_form_from_fe_start);
 } // namespace penetrator::impact

@@ -91,7 +91,8 @@ namespace
       {
         try
           {
-            impact::run_blow_sequence(parameters, closed_form_study.impact_records(), communicator, log);
+            impact::run_blow_sequence(parameters, closed_form_study.model(),
+                                      closed_form_study.impact_records(), communicator, log);
           }
         catch (const std::exception &error)
           {

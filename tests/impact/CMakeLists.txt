@@ -18,3 +18,5 @@ add_dependencies(blow_sequence_run_test penetrator)
 foreach(test penetrator_executable_test blow_sequence_run_test)
   target_include_directories(${test} PRIVATE ${PROJECT_SOURCE_DIR})
 endforeach()
+
+add_gtest(impact_outputs_test SOURCES impact_outputs_test.cc DEPENDS impact GTest::gtest_main)
