@@ -18,8 +18,13 @@ namespace penetrator::geometry
                       "Depth of the soil container below the original surface (z = 0), in m; > 0.");
     prm.declare_entry("Guide-rod radius", std::to_string(defaults.guide_rod_radius),
                       dealii::Patterns::Double(0.0),
-                      "Radius r0 of the rigid guide rod on the axis, in m; in [0, R) with R the "
-                      "penetrator's shell radius, 0 for none (axisymmetric runs only).");
+                      "Radius r0 of the rigid, frictionless guide rod on the axis ahead of the tip, in m; "
+                      "in (0, R) with R the penetrator's shell radius for the finite-element penetrator run: "
+                      "the rod lets the soil part at the tip, which without it is a singular point pressing "
+                      "on soil nodes held on the axis, so r0 = 0 is refused there. It hides the lowest "
+                      "sqrt(2 S r0 - r0^2) of the nose (S = 2 psi R), which bounds Impacts/Initial "
+                      "embedment. 0 (no rod) is accepted for axisymmetric soil meshes without a "
+                      "penetrator only.");
     prm.leave_subsection();
   }
 

@@ -48,6 +48,28 @@ namespace penetrator::impact
       log << line.str() << std::endl;
     }
 
+    // The cost of a nearly incompressible soil, where the run log shows it.
+    void warn_about_nearly_incompressible_soil(std::ostream &log, const RunParameters &parameters,
+                                               const double stable_time_step)
+    {
+      const auto &soil = parameters.soil.mohr_coulomb;
+      const double nu = soil.poissons_ratio;
+      if (!(nu > poissons_ratio_warning_threshold))
+        return;
+      const double p_wave_modulus = soil.youngs_modulus * (1.0 - nu) / ((1.0 + nu) * (1.0 - 2.0 * nu));
+      const double p_wave_speed = std::sqrt(p_wave_modulus / parameters.soil.density);
+      std::ostringstream line;
+      line << "  warning: Soil/Poisson's ratio = " << nu << " is above " << poissons_ratio_warning_threshold
+           << " (allowed (-1, 0.5)): the P-wave modulus M = E (1 - nu) / ((1 + nu) (1 - 2 nu)) = "
+           << std::setprecision(4) << p_wave_modulus
+           << " Pa gives the P-wave speed sqrt(M / rho) = " << p_wave_speed
+           << " m/s and, on the smallest cell size h = "
+           << stable_time_step * p_wave_speed / parameters.engine.cfl_safety_factor
+           << " m, the stable time step Time stepping/CFL safety factor * h / sqrt(M / rho) = "
+           << stable_time_step << " s: about " << std::setprecision(3) << 1e-3 / stable_time_step
+           << " steps per simulated millisecond";
+      log << line.str() << std::endl;
+    }
   } // namespace
 
   void run_blow_sequence(const RunParameters &parameters, const ClosedFormPenetrationModel &closed_form_model,
@@ -63,6 +85,10 @@ namespace penetrator::impact
     FiniteElementPenetration model(parameters, communicator);
     log << "Finite-element model (axisymmetric, explicit dynamics, " << model.n_cells() << " soil cells, "
         << dealii::Utilities::MPI::n_mpi_processes(communicator) << " MPI rank(s))" << std::endl;
+    log << "  the guide rod (radius " << parameters.soil_domain.guide_rod_radius * 1e3
+        << " mm) hides the lowest " << nose_height_hidden_by_guide_rod(parameters) * 1e3
+        << " mm of the nose from the soil" << std::endl;
+    warn_about_nearly_incompressible_soil(log, parameters, model.stable_time_step());
 
     std::vector<BlowRecord> records;
     // The closed-form curve from the FE settled depth, once blow 0 is done.

@@ -18,7 +18,8 @@ namespace penetrator::impact
    * writes the ParaView frame(s), so that
    * whatever stops the run the blows done are on disk. Reports progress
    * (blow k of N, depth, time per blow, estimated time left) on @p log, which
-   * only rank 0 writes to.
+   * only rank 0 writes to, with a warning when Soil/Poisson's ratio is so
+   * close to 1/2 that the stable time step becomes small.
    *
    * An error during a blow (a blow that does not come to rest, an inverted
    * element) is rethrown, naming the blow, after the blows done are written.
@@ -28,4 +29,11 @@ namespace penetrator::impact
                          const std::vector<ImpactRecord> &closed_form, MPI_Comm communicator,
                          std::ostream &log);
 
+  /**
+   * Poisson's ratio above which run_blow_sequence warns: the P-wave modulus
+   * E (1 - nu) / ((1 + nu) (1 - 2 nu)) grows without bound as nu -> 1/2,
+   * and the stable step h / sqrt(M / rho) falls with it (at 0.45 it is
+   * already 2.3 times smaller than at 0.3).
+   */
+  constexpr double poissons_ratio_warning_threshold = 0.45;
 } // namespace penetrator::impact

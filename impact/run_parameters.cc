@@ -1,5 +1,7 @@
 #include "impact/run_parameters.h"
 
+#include "geometry/concave_arc_nose.h"
+#include "geometry/parameter_check.h"
 #include "geometry/penetrator_surface_mesh.h"
 #include "geometry/soil_mesh.h"
 #include "impact/parameter_range_check.h"
@@ -85,7 +87,9 @@ namespace penetrator::impact
                         "Young's modulus E of the elastic soil skeleton (finite-element model). Unit: Pa. "
                         "Range: (0, inf).");
       prm.declare_entry("Poisson's ratio", "0.3", Double(),
-                        "Poisson's ratio nu (finite-element model). Unit: dimensionless. Range: (-1, 0.5).");
+                        "Poisson's ratio nu (finite-element model). Unit: dimensionless. Range: (-1, 0.5); "
+                        "above 0.45 the run log warns of the small stable time step that the P-wave "
+                        "modulus E (1 - nu) / ((1 + nu) (1 - 2 nu)) implies.");
       prm.declare_entry(
           "Dilatancy angle", "15", Double(),
           "Dilatancy angle of the non-associated plastic flow (finite-element model). Unit: deg. "
@@ -118,8 +122,11 @@ namespace penetrator::impact
                         "Number of blows N_max. Unit: dimensionless. Range: [0, inf).");
       prm.declare_entry(
           "Initial embedment", "0", Double(),
-          "Tip depth before the first blow; the run starts from the larger of this and the static "
-          "sinkage under the penetrator's weight. Unit: m. Range: [0, inf).");
+          "Tip depth before the first blow; the closed-form model starts from the larger of this and the "
+          "static sinkage under the penetrator's weight, the finite-element model releases the "
+          "penetrator here and lets it settle. Unit: m. Range: [0, inf) for the closed-form model; "
+          "[0, sqrt(2 S r0 - r0^2)] with the finite-element model, the height of the nose the guide rod "
+          "of radius r0 hides (S = 2 psi R): deeper, the soil would start inside the penetrator.");
       prm.declare_entry("Include weight", "true", Bool(),
                         "Whether the penetrator's weight M g drives it down in addition to the blows.");
       prm.declare_entry(
@@ -232,7 +239,43 @@ namespace penetrator::impact
                                     p.entry + "': give at least one value");
       return p;
     }
+
+    // What the finite-element model can start from, checked before the
+    // meshes are built (the contact would otherwise find soil inside the
+    // penetrator only at its first step).
+    void check_finite_element_start(const RunParameters &p)
+    {
+      const double shell_radius = p.penetrator.shell_radius;
+      const double r0 = p.soil_domain.guide_rod_radius;
+      // Without the rod the soil's axis nodes, held at r = 0, meet the nose
+      // at its singular tip and cannot part: the elements ahead of the tip
+      // are crushed instead of the soil flowing round the nose.
+      geometry::require_in_range(
+          r0 > 0.0, "Soil domain/Guide-rod radius", r0, "m",
+          geometry::range_text('(', 0.0, shell_radius, ')',
+                               "m for the finite-element model (the rod lets the soil "
+                               "part at the nose's tip; without it the tip is singular)"));
+      const double hidden = nose_height_hidden_by_guide_rod(p);
+      const double embedment = p.impacts.initial_embedment;
+      std::ostringstream reason;
+      reason << "m for the finite-element model: the guide rod of radius " << r0
+             << " m hides only the lowest sqrt(2 S r0 - r0^2) = " << hidden
+             << " m of the nose, deeper the soil would start inside the penetrator";
+      geometry::require_in_range(embedment >= 0.0 && embedment <= hidden, "Impacts/Initial embedment",
+                                 embedment, "m", geometry::range_text('[', 0.0, hidden, ']', reason.str()));
+    }
   } // namespace
+
+  double nose_height_hidden_by_guide_rod(const RunParameters &parameters)
+  {
+    const geometry::ConcaveArcNose nose(parameters.penetrator.shell_radius,
+                                        parameters.penetrator.caliber_radius_head);
+    const double r0 = parameters.soil_domain.guide_rod_radius;
+    if (r0 >= nose.shell_radius())
+      return nose.length();
+    // r(beta) = S (1 - sin beta) = r0 at the rod's surface.
+    return nose.height(std::asin(1.0 - r0 / nose.camber_radius()));
+  }
 
   void declare_run_parameters(dealii::ParameterHandler &prm)
   {
@@ -304,6 +347,8 @@ namespace penetrator::impact
     p.contact.parse_parameters(prm);
     p.contact.check_stability(p.engine.cfl_safety_factor);
     p.blow_sequence.parse_parameters(prm);
+    if (p.blow_sequence.run_finite_element_model)
+      check_finite_element_start(p);
     return p;
   }
 } // namespace penetrator::impact

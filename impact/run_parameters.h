@@ -86,13 +86,28 @@ namespace penetrator::impact
     BlowSequenceParameters blow_sequence;
   };
 
+  /**
+   * Height above the tip of the part of the nose the guide rod hides, m: the
+   * nose's radius r(beta) = S (1 - sin beta) is at most r0 = Soil
+   * domain/Guide-rod radius up to the height z(beta) = S cos beta with
+   * sin beta = 1 - r0 / S, i.e. sqrt(2 S r0 - r0^2) (S = 2 psi R, the camber
+   * radius; CLOSED_FORM.md section 1). The finite-element model's soil
+   * begins at r = r0, so the deepest tip it can start from without soil
+   * inside the penetrator is this height below the surface.
+   */
+  double nose_height_hidden_by_guide_rod(const RunParameters &parameters);
+
   /** Declares every entry a run reads, each documented with unit and range. */
   void declare_run_parameters(dealii::ParameterHandler &prm);
 
   /**
    * Reads and checks the entries. Throws std::invalid_argument with a
    * one-line message naming the entry, its value and the allowed range for
-   * the first entry that is out of range.
+   * the first entry that is out of range. With Blow sequence/Run
+   * finite-element model it also checks, before any mesh is built, what the
+   * finite-element model can start from: a guide rod (Soil domain/Guide-rod
+   * radius > 0) and Impacts/Initial embedment in
+   * [0, nose_height_hidden_by_guide_rod()].
    */
   RunParameters parse_run_parameters(dealii::ParameterHandler &prm);
 } // namespace penetrator::impact

@@ -7,6 +7,9 @@
 //   differ only in the order of floating-point sums);
 // - the files of the issue with their headers, and comparison.csv is the
 //   FE depth over the closed-form depth of closed_form.csv;
+// - comparison.csv also holds the closed-form curve from the FE settled depth
+//   and the ratio of increments, and the plot shows that curve;
+// - depth_vs_impact.csv has the current (deformed) mesh's quality;
 // - bad runs stop with one line naming the cause and keep the blows done.
 
 #include "tests/impact/penetrator_run_support.h"
@@ -127,20 +130,44 @@ namespace
 
     const Table comparison = read_table(scratch / "serial" / "comparison.csv");
     const Table closed_form = read_table(scratch / "serial" / "closed_form.csv");
-    EXPECT_EQ(comparison.header, "blow,fe_depth_m,closed_form_depth_m,ratio");
+    EXPECT_EQ(comparison.header,
+              "blow,fe_depth_m,closed_form_depth_m,ratio,closed_form_from_fe_start_depth_m,"
+              "fe_increment_m,closed_form_increment_from_fe_start_m,increment_ratio");
     ASSERT_EQ(comparison.rows.size(), 5u);
+    // The closed-form curve from the FE settled depth (its values are checked
+    // against the model in impact_outputs_test): it starts at blow 0 of the
+    // FE run and its increments add up to its depths.
+    double shifted_previous = one.rows[0].at("depth_m");
     for (const auto &row : comparison.rows)
       {
         const auto blow = static_cast<unsigned int>(row.at("blow"));
         EXPECT_DOUBLE_EQ(row.at("fe_depth_m"), one.rows[blow].at("depth_m"));
         EXPECT_DOUBLE_EQ(row.at("closed_form_depth_m"), closed_form.rows[blow].at("depth_m"));
         EXPECT_NEAR(row.at("ratio"), row.at("fe_depth_m") / row.at("closed_form_depth_m"), 1e-12);
+        EXPECT_DOUBLE_EQ(row.at("fe_increment_m"), one.rows[blow].at("increment_m"));
+        EXPECT_NEAR(row.at("closed_form_increment_from_fe_start_m"),
+                    row.at("closed_form_from_fe_start_depth_m") - shifted_previous, 1e-11);
+        EXPECT_GT(row.at("closed_form_increment_from_fe_start_m"), 0.0);
+        EXPECT_NEAR(row.at("increment_ratio"),
+                    row.at("fe_increment_m") / row.at("closed_form_increment_from_fe_start_m"),
+                    1e-10 * std::abs(row.at("increment_ratio")));
+        shifted_previous = row.at("closed_form_from_fe_start_depth_m");
       }
+    // The current mesh's quality: the blows deform the mesh, so it changes
+    // from blow to blow (the reference mesh's would not), and the aspect
+    // ratio beside it.
+    EXPECT_NE(one.header.find("min_scaled_jacobian,max_aspect_ratio"), std::string::npos) << one.header;
+    EXPECT_NE(one.rows.back().at("min_scaled_jacobian"), one.rows.front().at("min_scaled_jacobian"));
+    EXPECT_GE(one.rows.back().at("max_aspect_ratio"), 1.0);
+    EXPECT_NE(
+        read(scratch / "serial" / "depth_vs_impact.gp").find("started from the finite-element settled depth"),
+        std::string::npos);
 
     // One ParaView frame per blow (blow 0 included), and the plot.
     const std::string pvd = read(scratch / "serial" / "solution.pvd");
     const std::regex data_set("<DataSet ");
-    EXPECT_EQ(std::distance(std::sregex_iterator(pvd.begin(), pvd.end(), data_set), std::sregex_iterator()), 6);
+    EXPECT_EQ(std::distance(std::sregex_iterator(pvd.begin(), pvd.end(), data_set), std::sregex_iterator()),
+              6);
     EXPECT_EQ(read(scratch / "serial" / "depth_vs_impact.png").substr(1, 3), "PNG");
     // Progress on the terminal: blow k of N with the time left.
     EXPECT_TRUE(std::regex_search(serial.standard_output, std::regex(R"(blow 3 of 5: depth \d+\.\d+ mm)")))
@@ -152,7 +179,8 @@ namespace
   {
     // In this case the settling takes 0.16 s and the first blow, rebounds
     // included, 0.55 s: a limit of 0.3 s lets the one through and stops the other.
-    const RunResult result = run_file(coarse_with("Blow sequence", "  set Maximum blow duration = 0.3"), "restless");
+    const RunResult result =
+        run_file(coarse_with("Blow sequence", "  set Maximum blow duration = 0.3"), "restless");
     EXPECT_NE(result.exit_status, 0);
     EXPECT_NE(result.standard_error.find("Blow sequence/Maximum blow duration"), std::string::npos)
         << result.standard_error;
@@ -163,15 +191,6 @@ namespace
     ASSERT_EQ(kept.rows.size(), 1u);
     EXPECT_EQ(kept.rows[0].at("blow"), 0.0);
     EXPECT_NE(read(scratch / "restless" / "run.log").find("has not come to rest"), std::string::npos);
-  }
-
-  TEST_F(BlowSequenceRun, APenetratorStartingInsideTheSoilIsRefused)
-  {
-    const RunResult result = run_file(coarse_with("Impacts", "  set Initial embedment = 0.03"), "inside");
-    EXPECT_NE(result.exit_status, 0);
-    EXPECT_NE(result.standard_error.find("inside the soil"), std::string::npos) << result.standard_error;
-    EXPECT_NE(result.standard_error.find("Impacts/Initial embedment"), std::string::npos)
-        << result.standard_error;
   }
 
   TEST_F(BlowSequenceRun, APenaltyThatMakesTheStepUnstableIsRefused)

@@ -15,6 +15,8 @@ namespace
   const std::string reference_file =
       std::string(PENETRATOR_SOURCE_DIR) + "/parameter_files/reference_psi2.prm";
   const std::string sweep_file = std::string(PENETRATOR_SOURCE_DIR) + "/parameter_files/sweep_psi.prm";
+  const std::string coarse_file =
+      std::string(PENETRATOR_SOURCE_DIR) + "/parameter_files/coarse_five_blows.prm";
 
   using penetrator::testing::read;
   using penetrator::testing::RunResult;
@@ -347,4 +349,81 @@ TEST_F(PenetratorExecutable, SweepRowsEqualSeparateRuns)
       previous_depth = std::stod(depth);
     }
   EXPECT_EQ(values, (std::vector<std::string>{"0.75", "1", "1.5", "2", "3", "4"}));
+}
+
+// What the finite-element model can start from is checked with the other
+// entries, before any mesh is built or anything is written: these runs keep
+// the finite-element model on (the coarse case), and a later `set` of an
+// entry wins.
+namespace
+{
+  std::string coarse_with(const std::string &subsection, const std::string &settings)
+  {
+    return read(coarse_file) + "\nsubsection " + subsection + "\n" + settings + "\nend\n";
+  }
+} // namespace
+
+TEST_F(PenetratorExecutable, RefusesAnEmbedmentBeyondWhatTheGuideRodHides)
+{
+  // Oracle: the nose profile r(beta) = S (1 - sin beta), z(beta) = S cos beta
+  // (S = 2 psi R = 0.07 m) reaches the rod's radius r0 = 0.002 m at
+  // z = sqrt(2 S r0 - r0^2) = sqrt(2.76e-4) m = 16.6132 mm (printed to 6 digits).
+  write(scratch / "deep.prm", coarse_with("Impacts", "  set Initial embedment = 0.03"));
+  expect_refused(run("--output-directory '" + (scratch / "out").string() + "' '" +
+                     (scratch / "deep.prm").string() + "'"),
+                 {"Impacts/Initial embedment", "= 0.03 m", "[0, 0.0166132] m", "inside the penetrator"},
+                 scratch / "out");
+  // Just inside the bound the run gets past the parameters (and is stopped by a
+  // blow duration no settling fits in, to keep the test short).
+  write(scratch / "shallow.prm",
+        coarse_with("Impacts", "  set Initial embedment = 0.0166\n  set Number of impacts = 0") +
+            "\nsubsection Blow sequence\n  set Maximum blow duration = 1e-4\nend\n");
+  const RunResult shallow = run("--output-directory '" + (scratch / "shallow").string() + "' '" +
+                                (scratch / "shallow.prm").string() + "'");
+  EXPECT_EQ(shallow.standard_error.find("Impacts/Initial embedment"), std::string::npos)
+      << shallow.standard_error;
+  EXPECT_NE(shallow.standard_error.find("Blow sequence/Maximum blow duration"), std::string::npos)
+      << shallow.standard_error;
+}
+
+TEST_F(PenetratorExecutable, RefusesAFiniteElementRunWithoutGuideRod)
+{
+  write(scratch / "rodless.prm", coarse_with("Soil domain", "  set Guide-rod radius = 0"));
+  expect_refused(run("--output-directory '" + (scratch / "out").string() + "' '" +
+                     (scratch / "rodless.prm").string() + "'"),
+                 {"Soil domain/Guide-rod radius", "= 0 m", "(0, 0.0175) m", "singular"}, scratch / "out");
+  // The closed-form model alone has no rod and runs.
+  write(scratch / "closed_form.prm",
+        closed_form_only(coarse_with("Soil domain", "  set Guide-rod radius = 0")));
+  EXPECT_EQ(run("--output-directory '" + (scratch / "closed_form").string() + "' '" +
+                (scratch / "closed_form.prm").string() + "'")
+                .exit_status,
+            0);
+}
+
+TEST_F(PenetratorExecutable, WarnsOfTheTimeStepOfANearlyIncompressibleSoil)
+{
+  // Oracle for the step: the engine's own stable step of the coarse mesh,
+  // which the warning reports with the P-wave speed sqrt(M / rho), M =
+  // E (1 - nu) / ((1 + nu) (1 - 2 nu)) = 20e6 * 0.52 / (1.48 * 0.04) Pa
+  // = 1.757e8 Pa and rho = 1800 kg/m^3: 312.4 m/s. Only the settling is
+  // run, and a blow duration no settling fits in stops it at once.
+  write(scratch / "stiff.prm", coarse_with("Soil", "  set Poisson's ratio = 0.48") +
+                                   "\nsubsection Impacts\n  set Number of impacts = 0\nend\n"
+                                   "subsection Blow sequence\n  set Maximum blow duration = 1e-4\nend\n");
+  const RunResult result = run("--output-directory '" + (scratch / "out").string() + "' '" +
+                               (scratch / "stiff.prm").string() + "'");
+  EXPECT_NE(result.exit_status, 0);
+  const std::regex warning(
+      R"(warning: Soil/Poisson's ratio = 0\.48 is above 0\.45 \(allowed \(-1, 0\.5\)\).*P-wave speed sqrt\(M / rho\) = 312\.4 m/s.*stable time step .* = \d(\.\d+)?e-0\d s)");
+  EXPECT_TRUE(std::regex_search(result.standard_output, warning)) << result.standard_output;
+  EXPECT_TRUE(std::regex_search(read(scratch / "out" / "run.log"), warning))
+      << read(scratch / "out" / "run.log");
+
+  // nu = 0.3 (the coarse case) warns of nothing.
+  write(scratch / "usual.prm",
+        read(scratch / "stiff.prm") + "\nsubsection Soil\n  set Poisson's ratio = 0.3\nend\n");
+  const RunResult usual = run("--output-directory '" + (scratch / "usual").string() + "' '" +
+                              (scratch / "usual.prm").string() + "'");
+  EXPECT_EQ(usual.standard_output.find("warning"), std::string::npos) << usual.standard_output;
 }
