@@ -9,7 +9,8 @@
 // Illinois iterations). Tolerances: 1e-10 W for the energy balance
 // (CLOSED_FORM.md section 6), 1e-9 relative for the depth (the model solves
 // to 1e-12 relative; the CSV keeps 12 significant digits). The increment
-// ratio is the quotient of the two increment columns to 1e-10 relative.
+// ratio is the quotient of the two increment columns to 1e-10 relative;
+// values read back from the CSV agree to 1e-11 relative.
 
 #include "geometry/concave_arc_nose.h"
 #include "impact/finite_element_outputs.h"
@@ -119,19 +120,20 @@ TEST(ComparisonTable, HasTheClosedFormCurveFromTheFiniteElementStartAndTheIncrem
       const auto N = static_cast<unsigned int>(row.at("blow"));
       const BlowRecord &fe = finite_element[N];
       // Today's columns, unchanged.
-      EXPECT_DOUBLE_EQ(row.at("fe_depth_m"), fe.depth);
-      EXPECT_DOUBLE_EQ(row.at("closed_form_depth_m"), closed_form[N].depth);
+      EXPECT_NEAR(row.at("fe_depth_m"), fe.depth, 1e-11 * fe.depth);
+      EXPECT_NEAR(row.at("closed_form_depth_m"), closed_form[N].depth, 1e-11 * closed_form[N].depth);
       EXPECT_NEAR(row.at("ratio"), fe.depth / closed_form[N].depth, 1e-10);
 
       // D_N = G^{-1}(G(D_0) + N W) from the FE settled depth.
       const double D_N = row.at("closed_form_from_fe_start_depth_m");
       EXPECT_NEAR(model.energy_function(D_N) - initial_energy, N * W, 1e-10 * W) << "blow " << N;
       EXPECT_NEAR(D_N, bisection(model, initial_energy + N * W, settled, 1.0), 1e-9 * D_N) << "blow " << N;
-      // Shifted, not the closed-form curve from its own start.
-      EXPECT_GT(std::abs(D_N - closed_form[N].depth), 1e-3);
+      // Shifted, not the closed-form curve from its own start (the two
+      // approach each other: G is flat near the static sinkage D_s).
+      EXPECT_GT(std::abs(D_N - closed_form[N].depth), 1e-6);
 
       EXPECT_NEAR(row.at("closed_form_increment_from_fe_start_m"), D_N - previous, 1e-11);
-      EXPECT_DOUBLE_EQ(row.at("fe_increment_m"), fe.increment);
+      EXPECT_NEAR(row.at("fe_increment_m"), fe.increment, 1e-11 * fe.increment);
       EXPECT_NEAR(row.at("increment_ratio"),
                   row.at("fe_increment_m") / row.at("closed_form_increment_from_fe_start_m"),
                   1e-10 * row.at("increment_ratio"));
