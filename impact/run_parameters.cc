@@ -249,7 +249,9 @@ namespace penetrator::impact
       const double r0 = p.soil_domain.guide_rod_radius;
       // Without the rod the soil's axis nodes, held at r = 0, meet the nose
       // at its singular tip and cannot part: the elements ahead of the tip
-      // are crushed instead of the soil flowing round the nose.
+      // are crushed instead of the soil flowing round the nose. (Seen: the
+      // coarse case without rod runs, but its penetrator ends 5 blows 43 mm
+      // above the surface, the current mesh's worst scaled Jacobian at 0.03.)
       geometry::require_in_range(
           r0 > 0.0, "Soil domain/Guide-rod radius", r0, "m",
           geometry::range_text('(', 0.0, shell_radius, ')',
