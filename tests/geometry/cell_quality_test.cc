@@ -37,8 +37,8 @@ namespace
 TEST(CellQuality, RectangleHasUnitScaledJacobianAndItsSideRatio)
 {
   // deal.II's vertex order: lexicographic, x fastest.
-  const std::array<Point<2>, 4> rectangle = {Point<2>(1, 2), Point<2>(4, 2), Point<2>(1, 2.5),
-                                             Point<2>(4, 2.5)};
+  const std::array<Point<2>, 4> rectangle = {
+      {Point<2>(1, 2), Point<2>(4, 2), Point<2>(1, 2.5), Point<2>(4, 2.5)}};
   const CellQuality q = quality_of(rectangle);
   EXPECT_NEAR(q.scaled_jacobian, 1.0, tolerance);
   EXPECT_NEAR(q.aspect_ratio, 3.0 / 0.5, tolerance);
@@ -51,7 +51,7 @@ TEST(CellQuality, ShearedAndStretchedSquareHasTheAnalyticValues)
   const auto map = [&](const double X, const double Y) {
     return Point<2>(1.0 + lambda * X + gamma * Y, -1.0 + Y);
   };
-  const std::array<Point<2>, 4> cell = {map(0, 0), map(a, 0), map(0, a), map(a, a)};
+  const std::array<Point<2>, 4> cell = {{map(0, 0), map(a, 0), map(0, a), map(a, a)}};
   const CellQuality q = quality_of(cell);
   EXPECT_NEAR(q.scaled_jacobian, 1.0 / std::sqrt(1.0 + gamma * gamma), tolerance);
   EXPECT_NEAR(q.aspect_ratio, lambda / std::sqrt(1.0 + gamma * gamma), tolerance);
@@ -60,7 +60,8 @@ TEST(CellQuality, ShearedAndStretchedSquareHasTheAnalyticValues)
 TEST(CellQuality, TheWorstCornerOfATrapezoidCounts)
 {
   // Corners of 90, 90, 45 and 135 degrees: sin 45 deg = sin 135 deg.
-  const std::array<Point<2>, 4> trapezoid = {Point<2>(0, 0), Point<2>(2, 0), Point<2>(0, 1), Point<2>(1, 1)};
+  const std::array<Point<2>, 4> trapezoid = {
+      {Point<2>(0, 0), Point<2>(2, 0), Point<2>(0, 1), Point<2>(1, 1)}};
   const CellQuality q = quality_of(trapezoid);
   EXPECT_NEAR(q.scaled_jacobian, std::sqrt(0.5), tolerance);
   EXPECT_NEAR(q.aspect_ratio, 2.0, tolerance);
@@ -69,7 +70,7 @@ TEST(CellQuality, TheWorstCornerOfATrapezoidCounts)
 TEST(CellQuality, AnInvertedCellIsNegative)
 {
   // The square with two vertices swapped across: x -> -x, orientation reversed.
-  const std::array<Point<2>, 4> mirrored = {Point<2>(1, 0), Point<2>(0, 0), Point<2>(1, 1), Point<2>(0, 1)};
+  const std::array<Point<2>, 4> mirrored = {{Point<2>(1, 0), Point<2>(0, 0), Point<2>(1, 1), Point<2>(0, 1)}};
   EXPECT_NEAR(quality_of(mirrored).scaled_jacobian, -1.0, tolerance);
 }
 
