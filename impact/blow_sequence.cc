@@ -1,5 +1,6 @@
 #include "impact/blow_sequence.h"
 
+#include "impact/closed_form_outputs.h"
 #include "impact/depth_curve_plot.h"
 #include "impact/finite_element_outputs.h"
 #include "impact/finite_element_penetration.h"
@@ -93,6 +94,9 @@ namespace penetrator::impact
     std::vector<BlowRecord> records;
     // The closed-form curve from the FE settled depth, once blow 0 is done.
     std::vector<ImpactRecord> closed_form_from_fe_start;
+    // Not the curve of an earlier run in the same directory.
+    if (is_root)
+      std::filesystem::remove(directory / "closed_form_from_fe_start.csv");
     unsigned int frame = 0;
     std::string plot_message;
     const auto write_results = [&] {
@@ -116,8 +120,13 @@ namespace penetrator::impact
             };
             records.push_back(blow == 0 ? model.settle() : model.strike(blow, sub_blow_frame));
             if (blow == 0)
-              closed_form_from_fe_start = closed_form_from_finite_element_start(
-                  closed_form_model, records.front(), parameters.impacts.impact_energy, n_blows);
+              {
+                closed_form_from_fe_start = closed_form_from_finite_element_start(
+                    closed_form_model, records.front(), parameters.impacts.impact_energy, n_blows);
+                if (is_root)
+                  write_impact_sequence_csv((directory / "closed_form_from_fe_start.csv").string(),
+                                            closed_form_from_fe_start);
+              }
             model.write_frame(frame++, blow);
             write_results();
 

@@ -14,8 +14,9 @@ namespace penetrator::impact
    * under its weight, strikes it Impacts/Number of impacts times, and after
    * every blow rewrites depth_vs_impact.csv, comparison.csv (against
    * @p closed_form, the closed-form curve of the run, and against the curve
-   * @p closed_form_model gives from the FE settled depth) and the plot, and
-   * writes the ParaView frame(s), so that
+   * @p closed_form_model gives from the FE settled depth, which blow 0 also
+   * writes as closed_form_from_fe_start.csv) and the plot, and writes the
+   * ParaView frame(s), so that
    * whatever stops the run the blows done are on disk. Reports progress
    * (blow k of N, depth, time per blow, estimated time left) on @p log, which
    * only rank 0 writes to, with a warning when Soil/Poisson's ratio is so

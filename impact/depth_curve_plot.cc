@@ -46,7 +46,7 @@ namespace penetrator::impact
           << "if (!exists('output_file')) output_file = '" << image << "'\n"
           << "set output output_file\n"
           << "set datafile separator ','\n"
-          << "set key top left\n"
+          << "set key bottom right\n"
           << "set grid\n"
           << "set xlabel 'impact number N'\n"
           << "set ylabel 'tip depth D_N (mm)'\n"
@@ -55,10 +55,11 @@ namespace penetrator::impact
           << "title 'closed-form soil-failure model'";
       if (with_finite_element_curve)
         out << ", \\\n     'depth_vs_impact.csv' using 1:($2*1000) skip 1 with linespoints pt 5 ps 0.5 lw 2 "
-            << "title 'finite-element model', \\\n"
-            // Column 5 of comparison.csv: closed_form_from_fe_start_depth_m.
-            << "     'comparison.csv' using 1:($5*1000) skip 1 with linespoints pt 9 ps 0.5 lw 2 dt 2 "
-            << "title 'closed-form model started from the finite-element settled depth'";
+            << "title 'finite-element model'";
+      if (with_finite_element_curve && std::filesystem::exists(directory / "closed_form_from_fe_start.csv"))
+        out << ", \\\n     'closed_form_from_fe_start.csv' using 1:($2*1000) skip 1 with linespoints "
+            << "pt 9 ps 0.6 lw 2 dt 2 title 'closed-form model started from the finite-element settled "
+               "depth'";
       out << "\n";
     });
 

@@ -7,8 +7,8 @@ namespace penetrator::impact
   /**
    * Plots depth versus impacts from closed_form.csv (and, with
    * @p with_finite_element_curve, the finite-element run's depth_vs_impact.csv
-   * and the closed-form curve started from the FE settled depth, column
-   * closed_form_from_fe_start_depth_m of comparison.csv) in output_directory with
+   * and, once written, closed_form_from_fe_start.csv, the closed-form curve
+   * started from the FE settled depth) in output_directory with
    * gnuplot into depth_vs_impact.<format> (png or svg), and leaves the gnuplot
    * script depth_vs_impact.gp beside it so the plot can be restyled.
    *

@@ -137,6 +137,10 @@ namespace
     // The closed-form curve from the FE settled depth (its values are checked
     // against the model in impact_outputs_test): it starts at blow 0 of the
     // FE run and its increments add up to its depths.
+    const Table shifted = read_table(scratch / "serial" / "closed_form_from_fe_start.csv");
+    EXPECT_EQ(shifted.header, "blow,depth_m,increment_m,stage");
+    ASSERT_EQ(shifted.rows.size(), 6u);
+    EXPECT_DOUBLE_EQ(shifted.rows[0].at("depth_m"), one.rows[0].at("depth_m"));
     double shifted_previous = one.rows[0].at("depth_m");
     for (const auto &row : comparison.rows)
       {
@@ -145,6 +149,7 @@ namespace
         EXPECT_DOUBLE_EQ(row.at("closed_form_depth_m"), closed_form.rows[blow].at("depth_m"));
         EXPECT_NEAR(row.at("ratio"), row.at("fe_depth_m") / row.at("closed_form_depth_m"), 1e-12);
         EXPECT_DOUBLE_EQ(row.at("fe_increment_m"), one.rows[blow].at("increment_m"));
+        EXPECT_DOUBLE_EQ(row.at("closed_form_from_fe_start_depth_m"), shifted.rows[blow].at("depth_m"));
         EXPECT_NEAR(row.at("closed_form_increment_from_fe_start_m"),
                     row.at("closed_form_from_fe_start_depth_m") - shifted_previous, 1e-11);
         EXPECT_GT(row.at("closed_form_increment_from_fe_start_m"), 0.0);
