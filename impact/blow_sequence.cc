@@ -1,5 +1,6 @@
 #include "impact/blow_sequence.h"
 
+#include "impact/closed_form_outputs.h"
 #include "impact/depth_curve_plot.h"
 #include "impact/finite_element_outputs.h"
 #include "impact/finite_element_penetration.h"
@@ -47,10 +48,34 @@ namespace penetrator::impact
         line << ", about " << duration_text(seconds_left) << " left";
       log << line.str() << std::endl;
     }
+
+    // The cost of a nearly incompressible soil, where the run log shows it.
+    void warn_about_nearly_incompressible_soil(std::ostream &log, const RunParameters &parameters,
+                                               const double stable_time_step)
+    {
+      const auto &soil = parameters.soil.mohr_coulomb;
+      const double nu = soil.poissons_ratio;
+      if (!(nu > poissons_ratio_warning_threshold))
+        return;
+      const double p_wave_modulus = soil.youngs_modulus * (1.0 - nu) / ((1.0 + nu) * (1.0 - 2.0 * nu));
+      const double p_wave_speed = std::sqrt(p_wave_modulus / parameters.soil.density);
+      std::ostringstream line;
+      line << "  warning: Soil/Poisson's ratio = " << nu << " is above " << poissons_ratio_warning_threshold
+           << " (allowed (-1, 0.5)): the P-wave modulus M = E (1 - nu) / ((1 + nu) (1 - 2 nu)) = "
+           << std::setprecision(4) << p_wave_modulus
+           << " Pa gives the P-wave speed sqrt(M / rho) = " << p_wave_speed
+           << " m/s and, on the smallest cell size h = "
+           << stable_time_step * p_wave_speed / parameters.engine.cfl_safety_factor
+           << " m, the stable time step Time stepping/CFL safety factor * h / sqrt(M / rho) = "
+           << stable_time_step << " s: about " << std::setprecision(3) << 1e-3 / stable_time_step
+           << " steps per simulated millisecond";
+      log << line.str() << std::endl;
+    }
   } // namespace
 
-  void run_blow_sequence(const RunParameters &parameters, const std::vector<ImpactRecord> &closed_form,
-                         MPI_Comm communicator, std::ostream &log)
+  void run_blow_sequence(const RunParameters &parameters, const ClosedFormPenetrationModel &closed_form_model,
+                         const std::vector<ImpactRecord> &closed_form, MPI_Comm communicator,
+                         std::ostream &log)
   {
     using clock = std::chrono::steady_clock;
     const bool is_root = dealii::Utilities::MPI::this_mpi_process(communicator) == 0;
@@ -61,15 +86,25 @@ namespace penetrator::impact
     FiniteElementPenetration model(parameters, communicator);
     log << "Finite-element model (axisymmetric, explicit dynamics, " << model.n_cells() << " soil cells, "
         << dealii::Utilities::MPI::n_mpi_processes(communicator) << " MPI rank(s))" << std::endl;
+    log << "  the guide rod (radius " << parameters.soil_domain.guide_rod_radius * 1e3
+        << " mm) hides the lowest " << nose_height_hidden_by_guide_rod(parameters) * 1e3
+        << " mm of the nose from the soil" << std::endl;
+    warn_about_nearly_incompressible_soil(log, parameters, model.stable_time_step());
 
     std::vector<BlowRecord> records;
+    // The closed-form curve from the FE settled depth, once blow 0 is done.
+    std::vector<ImpactRecord> closed_form_from_fe_start;
+    // Not the curve of an earlier run in the same directory.
+    if (is_root)
+      std::filesystem::remove(directory / "closed_form_from_fe_start.csv");
     unsigned int frame = 0;
     std::string plot_message;
     const auto write_results = [&] {
       if (!is_root)
         return;
       write_depth_vs_impact_csv((directory / "depth_vs_impact.csv").string(), records);
-      write_comparison_csv((directory / "comparison.csv").string(), records, closed_form);
+      write_comparison_csv((directory / "comparison.csv").string(), records, closed_form,
+                           closed_form_from_fe_start);
       plot_message = plot_depth_curve(directory.string(), parameters.output.plot_format, true);
     };
 
@@ -84,6 +119,14 @@ namespace penetrator::impact
               model.write_frame(frame++, blow - 1.0 + time_in_blow / sequence.maximum_blow_duration);
             };
             records.push_back(blow == 0 ? model.settle() : model.strike(blow, sub_blow_frame));
+            if (blow == 0)
+              {
+                closed_form_from_fe_start = closed_form_from_finite_element_start(
+                    closed_form_model, records.front(), parameters.impacts.impact_energy, n_blows);
+                if (is_root)
+                  write_impact_sequence_csv((directory / "closed_form_from_fe_start.csv").string(),
+                                            closed_form_from_fe_start);
+              }
             model.write_frame(frame++, blow);
             write_results();
 
