@@ -156,9 +156,14 @@ namespace penetrator::materials
                                          MaterialPointState &state) const
   {
     const dealii::SymmetricTensor<2, 3> strain_increment = dealii::symmetrize(increment_gradient);
-    state.stress =
-        rotated(state.stress, hughes_winget_rotation(increment_gradient)) + elastic_stress(strain_increment);
-    return return_mapping(state, nullptr);
+    const dealii::SymmetricTensor<2, 3> rotated_start =
+        rotated(state.stress, hughes_winget_rotation(increment_gradient));
+    state.stress = rotated_start + elastic_stress(strain_increment);
+    const dealii::SymmetricTensor<2, 3> trial = state.stress;
+    StressUpdateResult result = return_mapping(state, nullptr);
+    if (result.return_type != ReturnType::elastic)
+      result.plastic_dissipation = midpoint_plastic_work(rotated_start, trial, state.stress);
+    return result;
   }
 
   StressUpdateResult MohrCoulomb::update(const dealii::Tensor<2, 3> &increment_gradient,
@@ -166,10 +171,14 @@ namespace penetrator::materials
                                          dealii::SymmetricTensor<4, 3> &consistent_tangent) const
   {
     const dealii::SymmetricTensor<2, 3> strain_increment = dealii::symmetrize(increment_gradient);
-    state.stress =
-        rotated(state.stress, hughes_winget_rotation(increment_gradient)) + elastic_stress(strain_increment);
+    const dealii::SymmetricTensor<2, 3> rotated_start =
+        rotated(state.stress, hughes_winget_rotation(increment_gradient));
+    state.stress = rotated_start + elastic_stress(strain_increment);
+    const dealii::SymmetricTensor<2, 3> trial = state.stress;
     dealii::SymmetricTensor<4, 3> derivative;
-    const StressUpdateResult result = return_mapping(state, &derivative);
+    StressUpdateResult result = return_mapping(state, &derivative);
+    if (result.return_type != ReturnType::elastic)
+      result.plastic_dissipation = midpoint_plastic_work(rotated_start, trial, state.stress);
 
     // With D = lambda 1 x 1 + 2 mu I: derivative : D = 2 mu derivative + lambda (derivative : 1) x 1.
     dealii::SymmetricTensor<2, 3> derivative_of_trace;
@@ -180,6 +189,18 @@ namespace penetrator::materials
                          principal_return_.lame_lambda() *
                              dealii::outer_product(derivative_of_trace, dealii::unit_symmetric_tensor<3>());
     return result;
+  }
+
+  double MohrCoulomb::midpoint_plastic_work(const dealii::SymmetricTensor<2, 3> &start,
+                                            const dealii::SymmetricTensor<2, 3> &trial,
+                                            const dealii::SymmetricTensor<2, 3> &end) const
+  {
+    // d_eps_p = C^{-1} (sigma_trial - sigma_end), with C^{-1} x = dev(x) / (2 G) + tr(x) / (9 K) 1.
+    const dealii::SymmetricTensor<2, 3> corrector = trial - end;
+    const dealii::SymmetricTensor<2, 3> plastic_strain =
+        dealii::deviator(corrector) / (2.0 * shear_modulus()) +
+        dealii::trace(corrector) / (9.0 * bulk_modulus()) * dealii::unit_symmetric_tensor<3>();
+    return 0.5 * ((start + end) * plastic_strain);
   }
 
   StressUpdateResult MohrCoulomb::return_to_yield_surface(MaterialPointState &state) const

@@ -47,8 +47,14 @@ namespace penetrator::materials
   {
     ReturnType return_type = ReturnType::elastic;
     /**
-     * sigma_new : d_eps_p, the plastic work density of the step in J/m^3 of the
-     * current volume; the energy audit integrates it.
+     * The plastic work density of the step in J/m^3 of the volume the
+     * increment is taken on. update() books it by the midpoint rule,
+     * 1/2 (sigma_start + sigma_new) : d_eps_p with sigma_start the rotated
+     * old stress and d_eps_p = C^{-1} (sigma_trial - sigma_new), so that with
+     * the elastic energy change it adds up exactly to the step's midpoint
+     * stress power 1/2 (sigma_start + sigma_new) : d_eps (the energy audit's
+     * check); return_to_yield_surface(), which has no start stress, books
+     * sigma_new : d_eps_p.
      */
     double plastic_dissipation = 0.0;
   };
@@ -114,6 +120,10 @@ namespace penetrator::materials
     /** The return of state.stress; the derivative d sigma / d sigma_trial goes to derivative if given. */
     StressUpdateResult return_mapping(MaterialPointState &state,
                                       dealii::SymmetricTensor<4, 3> *derivative) const;
+    /** 1/2 (start + end) : C^{-1} (trial - end), the midpoint plastic work density of a step. */
+    double midpoint_plastic_work(const dealii::SymmetricTensor<2, 3> &start,
+                                 const dealii::SymmetricTensor<2, 3> &trial,
+                                 const dealii::SymmetricTensor<2, 3> &end) const;
 
     MohrCoulombParameters parameters_;
     MohrCoulombReturn principal_return_;
