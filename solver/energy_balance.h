@@ -4,28 +4,61 @@ namespace penetrator::solver
 {
   /**
    * Energy bookkeeping of the explicit run, in J (axisymmetric: of the whole
-   * body of revolution). Work terms are accumulated since the start with the
-   * midpoint rule of central differences, so that
-   *   kinetic + internal_work + absorbed = initial_kinetic + gravity_work + external_work
-   * holds up to the time-discretisation error; residual() is the solver's
-   * own honesty check.
+   * body of revolution). Every term is booked where it arises, with the
+   * midpoint rule of central differences:
+   * - the nodal terms (internal_work, external_work, support_work,
+   *   gravity_work, held_load_work, boundary_spring_energy) from the trapezoidal work
+   *   1/2 (f^n + f^{n+1}) . (u^{n+1} - u^n) of their nodal forces;
+   * - the material terms (elastic_energy_change, plastic_dissipation,
+   *   viscous_dissipation) at the quadrature points, from the midpoint stress
+   *   1/2 (sigma^n + sigma^{n+1}) of the step and its strain increments,
+   *   without reference to the nodal forces.
+   * So two independent checks hold up to the time-discretisation error:
+   *   residual() = 0               (the nodal balance of central differences), and
+   *   unattributed_internal_work() = 0   (the forces do the work the material books).
+   * A force that is applied but not booked breaks the first, a stress update
+   * that departs from the material's elasticity or a force assembly that is
+   * not the transpose of the strain operator the second.
    */
   struct EnergyBalance
   {
     double kinetic = 0.0;
     double initial_kinetic = 0.0;
-    /// Work of the stresses (incl. bulk viscosity) on the deformation.
+    /// Trapezoidal work of the internal (stress and bulk-viscosity) nodal forces on the deformation.
     double internal_work = 0.0;
-    /// Stored elastic energy now minus at the start, from the stresses and the elastic compliance.
+    /**
+     * Change of the stored elastic energy since the start, booked step by step
+     * at each quadrature point as (e(sigma^{n+1}) - e(sigma^n)) dV^{n+1/2}
+     * with e(sigma) = 1/2 sigma : C^{-1} : sigma (the material's compliance);
+     * the hypoelastic update's e(sigma) dV term of a volume change is thereby
+     * part of it.
+     */
     double elastic_energy_change = 0.0;
-    /// Plastic work integrated from the Mohr-Coulomb updates (part of internal_work).
+    /// Plastic work: sigma^{n+1/2} : d_eps_p dV^{n+1/2} summed over points and steps.
     double plastic_dissipation = 0.0;
+    /// Work of the bulk viscosity: 1/2 (q^n + q^{n+1}) (-d_eps_v) dV^{n+1/2}, q its pressure.
+    double viscous_dissipation = 0.0;
     /// Energy taken out by the viscous absorbing boundaries.
     double absorbed = 0.0;
+    /// Work taken out by the local (settling) damping, ExplicitDynamics::set_local_damping().
+    double damping_work = 0.0;
+    /**
+     * Energy stored in the springs of spring-dashpot (Kelvin) far boundaries:
+     * minus their trapezoidal work, which for linear springs is exactly
+     * 1/2 u . K u.
+     */
+    double boundary_spring_energy = 0.0;
     /// Work of gravity on the displacements.
     double gravity_work = 0.0;
-    /// Work of prescribed tractions, of supports of the initial stress on absorbing boundaries,
-    /// and of nodal forces handed in from outside (contact).
+    /**
+     * Work of the constant nodal load that holds the initial stress in
+     * discrete equilibrium where the element's assembly does not (mean
+     * dilatation; see ExplicitDynamics::set_geostatic_stress).
+     */
+    double held_load_work = 0.0;
+    /// Work of the supports that carry the initial stress on absorbing boundaries.
+    double support_work = 0.0;
+    /// Work of prescribed tractions and of nodal forces handed in from outside (contact).
     double external_work = 0.0;
     /**
      * Kinetic energy that central differences themselves add when the step
@@ -38,18 +71,21 @@ namespace penetrator::solver
     double step_change_energy = 0.0;
 
     /**
-     * Internal work neither stored elastically nor dissipated plastically: the
-     * bulk viscosity's share, plus two small errors: the hypoelastic update's
-     * O(strain) departure from an elastic potential, and the first-order
-     * difference between the step's trapezoidal work and the material's
-     * end-of-step plastic work.
+     * Internal work the material does not account for: the difference between
+     * the trapezoidal nodal work and the midpoint work at the points
+     * (second order in the step per step), and any inconsistency between the
+     * forces and the stress update.
      */
-    double viscous_dissipation() const { return internal_work - elastic_energy_change - plastic_dissipation; }
+    double unattributed_internal_work() const
+    {
+      return internal_work - elastic_energy_change - plastic_dissipation - viscous_dissipation;
+    }
 
     double residual() const
     {
-      return kinetic + internal_work + absorbed - initial_kinetic - gravity_work - external_work -
-             step_change_energy;
+      return kinetic + internal_work + absorbed + damping_work + boundary_spring_energy - initial_kinetic -
+             gravity_work -
+             held_load_work - support_work - external_work - step_change_energy;
     }
   };
 } // namespace penetrator::solver

@@ -2,6 +2,8 @@
 
 #include "solver/order_independent_sum.h"
 
+#include "geometry/parameter_check.h"
+
 #include "materials/mohr_coulomb.h"
 #include "materials/objective_rotation.h"
 #include "solver/atomic_file.h"
@@ -164,11 +166,12 @@ namespace penetrator::solver
     void assemble_external_forces();
     void compute_accelerations_and_energies(double time_step, bool accumulate_work);
     void update_absorbing_velocities(double velocity_step);
-    /// The elastic energy of the current (initial) stress becomes the zero of elastic_energy_change.
-    void take_stored_energy_as_reference()
+    /// 1/2 sigma : C^{-1} : sigma, J/m^3.
+    double elastic_energy_density(const SymmetricTensor<2, 3> &stress) const
     {
-      initial_elastic_energy += energy.elastic_energy_change;
-      energy.elastic_energy_change = 0.0;
+      const double mean = trace(stress) / 3.0;
+      const SymmetricTensor<2, 3> shear_part = deviator(stress);
+      return 0.5 * (mean * mean / bulk_modulus + shear_part * shear_part / (2.0 * shear_modulus));
     }
 
     const Triangulation<dim, dim> &triangulation;
@@ -201,10 +204,21 @@ namespace penetrator::solver
     /// Per owned dof.
     std::vector<double> mass, acceleration, gravity_force, support_force, previous_internal_force,
         previous_external_force;
+    /// Per owned dof: the constant load that holds the initial state in equilibrium (set_geostatic_stress).
+    std::vector<double> held_load;
+    /// Per owned dof: the far-field springs' force -K u now and at the previous step.
+    std::vector<double> spring_force, previous_spring_force;
+    /// Local damping factor and, per owned dof, its force of the last step.
+    double local_damping = 0.0;
+    std::vector<double> previous_damping_force;
     std::vector<char> constrained;
 
+    /// This rank's material terms of the last assembly with a material update, not yet summed.
     double local_elastic_energy = 0.0;
     double local_plastic_work = 0.0;
+    double local_viscous_work = 0.0;
+    /// Per quadrature point: the bulk-viscosity pressure of the last step (Pa, positive in compression).
+    std::vector<double> viscous_pressure;
     /// Dashpot work of the last velocity update on this rank, not yet summed.
     double pending_absorbed_energy = 0.0;
     double pending_step_change_energy = 0.0;
@@ -215,6 +229,8 @@ namespace penetrator::solver
     /// Owned nodes with dashpots and their damping blocks (N s/m).
     std::vector<unsigned int> absorbing_nodes;
     std::vector<Tensor<2, dim>> absorbing_damping;
+    /// Their far-field spring blocks (N/m), zero without Boundary conditions/Far-field stiffness factor.
+    std::vector<Tensor<2, dim>> absorbing_stiffness;
 
     /// Nodes driven at a prescribed velocity in one component (a rigid punch).
     struct Drive
@@ -234,7 +250,6 @@ namespace penetrator::solver
     unsigned int steps = 0;
     double previous_time_step = 0.0;
     double stable_step = 0.0;
-    double initial_elastic_energy = 0.0;
     EnergyBalance energy;
 
     std::vector<std::pair<double, std::string>> pvd_records;
@@ -268,8 +283,10 @@ namespace penetrator::solver
     for (DistributedVector *vector :
          {&reference_position, &displacement, &velocity, &internal_force, &external_force})
       vector->reinit(partitioner);
-    for (std::vector<double> *vector : {&mass, &acceleration, &gravity_force, &support_force,
-                                        &previous_internal_force, &previous_external_force})
+    for (std::vector<double> *vector :
+         {&mass, &acceleration, &gravity_force, &support_force, &previous_internal_force,
+          &previous_external_force, &held_load, &spring_force, &previous_spring_force,
+          &previous_damping_force})
       vector->assign(n_owned_dofs, 0.0);
     constrained.assign(n_owned_dofs, 0);
 
@@ -280,7 +297,6 @@ namespace penetrator::solver
     assemble_internal_forces(0.0, false);
     assemble_external_forces();
     compute_accelerations_and_energies(0.0, false);
-    take_stored_energy_as_reference();
   }
 
   // Refuses, on every rank alike, a mesh the boundary conditions or the
@@ -372,6 +388,7 @@ namespace penetrator::solver
       throw std::invalid_argument("the mesh has a cell with non-positive Jacobian determinant (inverted or "
                                   "degenerate; check the vertex order)");
     states.resize(reference_volume.size());
+    viscous_pressure.assign(reference_volume.size(), 0.0);
     current_volume = reference_volume;
 
     const double largest_volume = Utilities::MPI::max(
@@ -431,6 +448,23 @@ namespace penetrator::solver
     std::vector<OrderIndependentSum> damping(dim, OrderIndependentSum(partitioner, force_scale / std::sqrt(p_wave_modulus / rho)));
     const double tangential_impedance = std::sqrt(rho * shear_modulus);
 
+    // Far-field springs (viscous-spring boundary, Deeks & Randolph 1994):
+    // the soil beyond the boundary answers a load near the surface on the
+    // axis with stiffnesses per area of order G / R, R the distance from that
+    // load: normal 2 alpha G / R, tangential alpha G / R.
+    const double stiffness_factor = parameters.far_field_stiffness_factor;
+    double top = -std::numeric_limits<double>::max(), extent = 0.0;
+    for (const auto &vertex : triangulation.get_vertices())
+      {
+        top = std::max(top, vertex[dim - 1]);
+        extent = std::max(extent, vertex.norm());
+      }
+    top = Utilities::MPI::max(top, communicator);
+    extent = Utilities::MPI::max(extent, communicator);
+    Point<dim> load_point;
+    load_point[dim - 1] = top;
+    std::vector<OrderIndependentSum> stiffness(dim, OrderIndependentSum(partitioner, force_scale / extent));
+
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
         for (const unsigned int f : cell->face_indices())
@@ -461,11 +495,18 @@ namespace penetrator::solver
                         const double area =
                             face_values.JxW(q) * face_values.shape_value(i, q) *
                             (axisymmetric ? 2.0 * numbers::PI * face_values.quadrature_point(q)[0] : 1.0);
+                        const double tangential_stiffness =
+                            stiffness_factor * shear_modulus / face_values.quadrature_point(q).distance(load_point);
                         for (unsigned int j = 0; j < dim; ++j)
-                          damping[j].add(local,
-                              area *
-                              (normal_impedance * n[component] * n[j] +
-                               tangential_impedance * ((component == j ? 1.0 : 0.0) - n[component] * n[j])));
+                          {
+                            const double normal_part = n[component] * n[j];
+                            const double tangential_part = (component == j ? 1.0 : 0.0) - normal_part;
+                            damping[j].add(local, area * (normal_impedance * normal_part +
+                                                          tangential_impedance * tangential_part));
+                            if (stiffness_factor > 0.0)
+                              stiffness[j].add(local, area * tangential_stiffness *
+                                                          (2.0 * normal_part + tangential_part));
+                          }
                       }
                 }
             }
@@ -475,25 +516,36 @@ namespace penetrator::solver
         sum.compress();
         sum.throw_if_lost("a dashpot coefficient", communicator);
       }
+    for (auto &sum : stiffness)
+      {
+        sum.compress();
+        sum.throw_if_lost("a far-field spring stiffness", communicator);
+      }
 
-    double extent = 0.0;
-    for (const auto &vertex : triangulation.get_vertices())
-      extent = std::max(extent, vertex.norm());
-    const double axis_tolerance = 1e-10 * Utilities::MPI::max(extent, communicator);
+    const double axis_tolerance = 1e-10 * extent;
     for (unsigned int i = 0; i < n_owned_dofs; ++i)
       constrained[i] = constraint_count.local_element(i) > 0.0;
     for (const auto &dofs : node_dofs)
       {
         if (axisymmetric && std::abs(reference_position.local_element(dofs[0])) <= axis_tolerance)
           constrained[dofs[0]] = 1;
-        Tensor<2, dim> block;
+        Tensor<2, dim> block, spring_block;
         for (unsigned int i = 0; i < dim; ++i)
           for (unsigned int j = 0; j < dim; ++j)
-            block[i][j] = damping[j].value(dofs[i]);
+            {
+              block[i][j] = damping[j].value(dofs[i]);
+              spring_block[i][j] = stiffness[j].value(dofs[i]);
+            }
+        // Constrained components carry no spring: their displacement stays zero anyway.
+        for (unsigned int i = 0; i < dim; ++i)
+          if (constrained[dofs[i]])
+            for (unsigned int j = 0; j < dim; ++j)
+              spring_block[i][j] = spring_block[j][i] = 0.0;
         if (block.norm() > 0.0)
           {
             absorbing_nodes.push_back(&dofs - node_dofs.data());
             absorbing_damping.push_back(block);
+            absorbing_stiffness.push_back(spring_block);
           }
       }
   }
@@ -547,7 +599,7 @@ namespace penetrator::solver
     const bool mean_dilatation = parameters.mean_dilatation;
     bool element_inverted = false;
     double smallest_step = std::numeric_limits<double>::max();
-    double elastic = 0.0, plastic = 0.0;
+    double elastic = 0.0, plastic = 0.0, viscous = 0.0;
 
     const unsigned int n_cells = cell_active_index.size();
     for (unsigned int c = 0; c < n_cells; ++c)
@@ -565,8 +617,8 @@ namespace penetrator::solver
         // The kinematics of every point come first: mean dilatation needs the
         // cell's volume change before any point's material update.
         double gradient[n_points][n_vertices][dim], increment[n_points][dim][dim] = {};
-        double volume[n_points], radius[n_points], length[n_points], hoop_increment[n_points],
-            volumetric_increment[n_points];
+        double volume[n_points], start_volume[n_points], radius[n_points], length[n_points],
+            hoop_increment[n_points], volumetric_increment[n_points], midpoint_volumetric_increment[n_points];
         bool cell_inverted = false;
         for (unsigned int q = 0; q < n_points; ++q)
           {
@@ -599,6 +651,7 @@ namespace penetrator::solver
 
             radius[q] = axisymmetric ? position[0] : 1.0;
             volume[q] = det * tables.weight * (axisymmetric ? 2.0 * numbers::PI * radius[q] : 1.0);
+            start_volume[q] = current_volume[point];
             current_volume[point] = volume[q];
             // Every rank must learn of it, so it travels with the time-step
             // reduction below instead of being thrown here on one rank.
@@ -669,7 +722,13 @@ namespace penetrator::solver
                   for (unsigned int i = 0; i < 3; ++i)
                     end_increment[i][i] += (mean_volumetric_increment - volumetric_increment[q]) / 3.0;
                 const Tensor<2, 3> midpoint_increment = materials::midpoint_gradient_from_end(end_increment);
-                plastic += material.update(midpoint_increment, state).plastic_dissipation * volume[q];
+                midpoint_volumetric_increment[q] = trace(midpoint_increment);
+                // The material terms are booked on the step's midpoint volume
+                // with the midpoint stress, as the audit needs (EnergyBalance).
+                const double midpoint_volume = 0.5 * (start_volume[q] + volume[q]);
+                const double start_energy = elastic_energy_density(state.stress);
+                plastic += material.update(midpoint_increment, state).plastic_dissipation * midpoint_volume;
+                elastic += (elastic_energy_density(state.stress) - start_energy) * midpoint_volume;
               }
             mean_pressure += trace(state.stress) / 3.0 * volume[q];
           }
@@ -684,13 +743,20 @@ namespace penetrator::solver
 
             const double density = rho0 * reference_volume[point] / volume[q];
             const double wave_speed = std::sqrt(p_wave_modulus / density);
-            double viscous_pressure = 0.0, viscous_speed = 0.0;
+            double point_viscous_pressure = 0.0, viscous_speed = 0.0;
             if (time_step > 0.0 && volumetric < 0.0)
               {
                 const double rate = volumetric / time_step;
-                viscous_pressure = density * length[q] *
-                                   (c_quadratic * length[q] * rate * rate - c_linear * wave_speed * rate);
+                point_viscous_pressure = density * length[q] *
+                                         (c_quadratic * length[q] * rate * rate - c_linear * wave_speed * rate);
                 viscous_speed = c_linear * wave_speed - c_quadratic * length[q] * rate;
+              }
+            if (update_material)
+              {
+                // The forces of the old and the new step carry q^n and q^{n+1}: their trapezoidal work.
+                viscous += 0.5 * (viscous_pressure[point] + point_viscous_pressure) *
+                           (-midpoint_volumetric_increment[q]) * 0.5 * (start_volume[q] + volume[q]);
+                viscous_pressure[point] = point_viscous_pressure;
               }
             smallest_step =
                 std::min(smallest_step, length[q] / (viscous_speed + std::sqrt(viscous_speed * viscous_speed +
@@ -699,7 +765,7 @@ namespace penetrator::solver
             // Isotropic part the forces add to the point's stress: the bulk
             // viscosity, and with mean dilatation the cell's mean pressure in
             // place of the point's own.
-            const double isotropic = (mean_dilatation ? mean_pressure - mean : 0.0) - viscous_pressure;
+            const double isotropic = (mean_dilatation ? mean_pressure - mean : 0.0) - point_viscous_pressure;
             for (unsigned int v = 0; v < n_vertices; ++v)
               for (unsigned int i = 0; i < dim; ++i)
                 {
@@ -711,10 +777,6 @@ namespace penetrator::solver
             if (axisymmetric)
               for (unsigned int v = 0; v < n_vertices; ++v)
                 force[v][0] += (stress[2][2] + isotropic) * tables.value[q][v] / radius[q] * volume[q];
-
-            const SymmetricTensor<2, 3> shear_part = deviator(stress);
-            elastic += 0.5 * (mean * mean / bulk_modulus + shear_part * shear_part / (2.0 * shear_modulus)) *
-                       volume[q];
           }
 
         for (unsigned int v = 0; v < n_vertices; ++v)
@@ -736,8 +798,9 @@ namespace penetrator::solver
           "an element turned inside out (non-positive Jacobian) at t = " + std::to_string(current_time) +
           " s: the deformation is too large for this mesh, or the time step too large");
     stable_step = parameters.cfl_safety_factor * global_step;
-    local_elastic_energy = elastic;
-    local_plastic_work = plastic;
+    local_elastic_energy += elastic;
+    local_plastic_work += plastic;
+    local_viscous_work += viscous;
   }
 
   template <int dim>
@@ -781,6 +844,20 @@ namespace penetrator::solver
   void ExplicitDynamics<dim>::Implementation::compute_accelerations_and_energies(const double time_step,
                                                                                  const bool accumulate_work)
   {
+    // The far-field springs act on the displacement since the start (the
+    // supports carry the initial stress).
+    for (unsigned int a = 0; a < absorbing_nodes.size(); ++a)
+      {
+        const auto &dofs = node_dofs[absorbing_nodes[a]];
+        for (unsigned int i = 0; i < dim; ++i)
+          {
+            double force = 0.0;
+            for (unsigned int j = 0; j < dim; ++j)
+              force -= absorbing_stiffness[a][i][j] * displacement.local_element(dofs[j]);
+            spring_force[dofs[i]] = force;
+          }
+      }
+
     // The drive supplies whatever force moves its nodes as prescribed; it enters
     // as an external force on them.
     std::array<double, dim> reaction = {};
@@ -792,55 +869,90 @@ namespace penetrator::solver
               drive_velocity(current_time + 0.5 * time_step) - drive_velocity(current_time - 0.5 * time_step);
           const double driven_acceleration = time_step > 0.0 ? dv / time_step : 0.0;
           const double force = mass[i] * driven_acceleration + internal_force.local_element(i) -
-                               external_force.local_element(i) - support_force[i] - gravity_force[i];
+                               external_force.local_element(i) - support_force[i] - gravity_force[i] -
+                               held_load[i] - spring_force[i];
           external_force.local_element(i) += force;
           reaction[component] += force;
         }
 
-    // internal, external, gravity, absorbed, kinetic, elastic, plastic, step
-    // change, drive reactions: one reduction per step for all of them.
-    std::array<double, 8 + dim> sums = {};
+    // One reduction per step for all energy terms and the drive reactions.
+    enum Term
+    {
+      internal,
+      external,
+      support,
+      gravity,
+      held,
+      spring,
+      absorbed,
+      damping,
+      kinetic,
+      elastic,
+      plastic,
+      viscous,
+      step_change,
+      n_terms
+    };
+    std::array<double, n_terms + dim> sums = {};
     for (unsigned int i = 0; i < n_owned_dofs; ++i)
       {
         const double v = velocity.local_element(i);
         const double f_int = internal_force.local_element(i);
-        const double f_ext = external_force.local_element(i) + support_force[i];
+        const double f_ext = external_force.local_element(i);
         if (accumulate_work)
           {
             const double du = time_step * v;
-            sums[0] += 0.5 * du * (f_int + previous_internal_force[i]);
-            sums[1] += 0.5 * du * (f_ext + previous_external_force[i]);
-            sums[2] += du * gravity_force[i];
+            sums[internal] += 0.5 * du * (f_int + previous_internal_force[i]);
+            sums[external] += 0.5 * du * (f_ext + previous_external_force[i]);
+            sums[support] += du * support_force[i];
+            sums[spring] -= 0.5 * du * (spring_force[i] + previous_spring_force[i]);
+            sums[gravity] += du * gravity_force[i];
+            sums[held] += du * held_load[i];
           }
         previous_internal_force[i] = f_int;
         previous_external_force[i] = f_ext;
-        acceleration[i] = constrained[i] ? 0.0 : (f_ext + gravity_force[i] - f_int) / mass[i];
+        previous_spring_force[i] = spring_force[i];
+        const double unbalanced =
+            f_ext + support_force[i] + spring_force[i] + gravity_force[i] + held_load[i] - f_int;
+        const double damping_force =
+            (constrained[i] || v == 0.0) ? 0.0 : -local_damping * std::abs(unbalanced) * (v > 0.0 ? 1.0 : -1.0);
+        if (accumulate_work)
+          sums[damping] -= 0.5 * time_step * v * (damping_force + previous_damping_force[i]);
+        previous_damping_force[i] = damping_force;
+        acceleration[i] = constrained[i] ? 0.0 : (unbalanced + damping_force) / mass[i];
         // Kinetic energy of central differences at a full step, 1/2 v^{n+1/2} M v^{n+3/2}
         // with the next velocity predicted for an unchanged step: with the
         // trapezoidal internal work it is exactly conserved for a linear
         // elastic body, so the audit residual measures the physics, not the
         // O((omega dt)^2) oscillation of a full-step velocity estimate.
-        sums[4] += 0.5 * mass[i] * v * (v + time_step * acceleration[i]);
+        sums[kinetic] += 0.5 * mass[i] * v * (v + time_step * acceleration[i]);
       }
-    sums[3] = pending_absorbed_energy;
-    pending_absorbed_energy = 0.0;
-    sums[5] = local_elastic_energy;
-    sums[6] = local_plastic_work;
-    sums[7] = pending_step_change_energy;
-    pending_step_change_energy = 0.0;
-    std::copy(reaction.begin(), reaction.end(), sums.begin() + 8);
-    std::array<double, 8 + dim> totals;
+    // The pending terms are consumed here once, whoever calls.
+    sums[absorbed] = pending_absorbed_energy;
+    sums[elastic] = local_elastic_energy;
+    sums[plastic] = local_plastic_work;
+    sums[viscous] = local_viscous_work;
+    sums[step_change] = pending_step_change_energy;
+    pending_absorbed_energy = pending_step_change_energy = 0.0;
+    local_elastic_energy = local_plastic_work = local_viscous_work = 0.0;
+    std::copy(reaction.begin(), reaction.end(), sums.begin() + n_terms);
+    std::array<double, n_terms + dim> totals;
     MPI_Allreduce(sums.data(), totals.data(), sums.size(), MPI_DOUBLE, MPI_SUM, communicator);
-    energy.internal_work += totals[0];
-    energy.external_work += totals[1];
-    energy.gravity_work += totals[2];
-    energy.absorbed += totals[3];
-    energy.kinetic = totals[4];
-    energy.elastic_energy_change = totals[5] - initial_elastic_energy;
-    energy.plastic_dissipation += totals[6];
-    energy.step_change_energy += totals[7];
+    energy.internal_work += totals[internal];
+    energy.external_work += totals[external];
+    energy.support_work += totals[support];
+    energy.gravity_work += totals[gravity];
+    energy.held_load_work += totals[held];
+    energy.boundary_spring_energy += totals[spring];
+    energy.absorbed += totals[absorbed];
+    energy.damping_work += totals[damping];
+    energy.kinetic = totals[kinetic];
+    energy.elastic_energy_change += totals[elastic];
+    energy.plastic_dissipation += totals[plastic];
+    energy.viscous_dissipation += totals[viscous];
+    energy.step_change_energy += totals[step_change];
     for (unsigned int component = 0; component < dim; ++component)
-      drives[component].reaction = totals[8 + component];
+      drives[component].reaction = totals[n_terms + component];
   }
 
   template <int dim>
@@ -936,6 +1048,15 @@ namespace penetrator::solver
     support.throw_if_lost("a support force", m.communicator);
     for (unsigned int i = 0; i < m.n_owned_dofs; ++i)
       m.support_force[i] = support.value(i);
+    // With mean dilatation the forces see each cell's mean pressure, and the
+    // geostatic stress, linear in a cell, is out of balance by a nodal load of
+    // the order of the weight of the boundary rows of cells. Held constant, it
+    // keeps the start at rest; its work is booked (EnergyBalance::held_load_work).
+    if (m.parameters.mean_dilatation)
+      for (unsigned int i = 0; i < m.n_owned_dofs; ++i)
+        m.held_load[i] = m.constrained[i] ? 0.0
+                                          : m.internal_force.local_element(i) - m.gravity_force[i] -
+                                                m.support_force[i];
     m.compute_accelerations_and_energies(0.0, false);
   }
 
@@ -950,7 +1071,6 @@ namespace penetrator::solver
       m.states[p] = state_at(m.point_position[p]);
     m.assemble_internal_forces(0.0, false);
     m.compute_accelerations_and_energies(0.0, false);
-    m.take_stored_energy_as_reference();
   }
 
   template <int dim>
@@ -1030,6 +1150,51 @@ namespace penetrator::solver
   {
     AssertThrow(component < dim, ExcIndexRange(component, 0, dim));
     return impl->drives[component].reaction;
+  }
+
+  template <int dim>
+  void ExplicitDynamics<dim>::set_local_damping(const double factor)
+  {
+    geometry::require_in_range(factor >= 0.0 && factor < 1.0, "Blow sequence/Settling damping factor", factor,
+                               "", "[0, 1)");
+    impl->local_damping = factor;
+  }
+
+  template <int dim>
+  double ExplicitDynamics<dim>::held_load_ratio() const
+  {
+    const Implementation &m = *impl;
+    double largest_load = 0.0, largest_weight = 0.0;
+    for (unsigned int i = 0; i < m.n_owned_dofs; ++i)
+      {
+        largest_load = std::max(largest_load, std::abs(m.held_load[i]));
+        largest_weight = std::max(largest_weight, std::abs(m.gravity_force[i]));
+      }
+    largest_load = Utilities::MPI::max(largest_load, m.communicator);
+    largest_weight = Utilities::MPI::max(largest_weight, m.communicator);
+    return largest_weight > 0.0 ? largest_load / largest_weight : 0.0;
+  }
+
+  template <int dim>
+  double ExplicitDynamics<dim>::mean_boundary_displacement(const types::boundary_id boundary_id,
+                                                           const unsigned int component) const
+  {
+    const Implementation &m = *impl;
+    AssertThrow(component < dim, ExcIndexRange(component, 0, dim));
+    double sums[2] = {0.0, 0.0};
+    for (const auto &point : m.collect_face_points({boundary_id}))
+      for (unsigned int v = 0; v < Implementation::n_vertices; ++v)
+        {
+          const double weight = point.shape_value[v] * point.area;
+          sums[0] += weight * m.displacement.local_element(point.dofs[v * dim + component]);
+          sums[1] += weight;
+        }
+    double totals[2];
+    MPI_Allreduce(sums, totals, 2, MPI_DOUBLE, MPI_SUM, m.communicator);
+    if (!(totals[1] > 0.0))
+      throw std::invalid_argument("mean_boundary_displacement: boundary id " + std::to_string(boundary_id) +
+                                  " has no faces in the mesh");
+    return totals[0] / totals[1];
   }
 
   template <int dim>
@@ -1306,12 +1471,14 @@ namespace penetrator::solver
     if (m.pvd_records.size() == 1)
       m.energy_table
           << "frame,time_s,kinetic_J,internal_work_J,elastic_energy_change_J,plastic_dissipation_J,"
-             "viscous_dissipation_J,absorbed_J,gravity_work_J,external_work_J,step_change_energy_J,residual_"
-             "J\n";
+             "viscous_dissipation_J,unattributed_internal_work_J,absorbed_J,damping_work_J,"
+             "boundary_spring_energy_J,"
+             "gravity_work_J,held_load_work_J,support_work_J,external_work_J,step_change_energy_J,residual_J\n";
     m.energy_table << frame << ',' << m.current_time << ',' << e.kinetic << ',' << e.internal_work << ','
-                   << e.elastic_energy_change << ',' << e.plastic_dissipation << ','
-                   << e.viscous_dissipation() << ',' << e.absorbed << ',' << e.gravity_work << ','
-                   << e.external_work << ',' << e.step_change_energy << ',' << e.residual() << '\n';
+                   << e.elastic_energy_change << ',' << e.plastic_dissipation << ',' << e.viscous_dissipation
+                   << ',' << e.unattributed_internal_work() << ',' << e.absorbed << ',' << e.damping_work
+                   << ',' << e.boundary_spring_energy << ',' << e.gravity_work << ',' << e.held_load_work << ','
+                   << e.support_work << ',' << e.external_work << ',' << e.step_change_energy << ',' << e.residual() << '\n';
     if (Utilities::MPI::this_mpi_process(m.communicator) == 0)
       {
         write_file_atomically(directory + "/" + basename + ".pvd",
@@ -1342,12 +1509,12 @@ namespace penetrator::solver
     using namespace dealii;
 
     const std::string engine_state_kind = "penetrator explicit engine state";
-    constexpr std::uint32_t engine_state_version = 1;
+    constexpr std::uint32_t engine_state_version = 2;
 
     // save_state() writes these structs field by field: a field added to them must be saved there too.
     static_assert(sizeof(materials::MaterialPointState) == 9 * sizeof(double),
                   "MaterialPointState changed: update ExplicitDynamics::save_state() and load_state()");
-    static_assert(sizeof(EnergyBalance) == 9 * sizeof(double),
+    static_assert(sizeof(EnergyBalance) == 14 * sizeof(double),
                   "EnergyBalance changed: update ExplicitDynamics::save_state() and load_state()");
 
     /// What state_signature() encodes, in this order.
@@ -1479,12 +1646,14 @@ namespace penetrator::solver
     for (const double value : {soil.youngs_modulus, soil.poissons_ratio, soil.cohesion, soil.friction_angle,
                                soil.dilatancy_angle, soil.tension_cutoff})
       parameters.add(value);
+    parameters.add(m.parameters.mean_dilatation ? 1.0 : 0.0);
     parameters.add(m.mass);
     parameters.add(m.absorbing_nodes);
-    for (const Tensor<2, dim> &block : m.absorbing_damping)
-      for (unsigned int i = 0; i < dim; ++i)
-        for (unsigned int j = 0; j < dim; ++j)
-          parameters.add(block[i][j]);
+    for (const auto *blocks : {&m.absorbing_damping, &m.absorbing_stiffness})
+      for (const Tensor<2, dim> &block : *blocks)
+        for (unsigned int i = 0; i < dim; ++i)
+          for (unsigned int j = 0; j < dim; ++j)
+            parameters.add(block[i][j]);
     signature.parameters = parameters.value();
 
     Fingerprint constraints;
@@ -1512,9 +1681,9 @@ namespace penetrator::solver
     BinaryWriter out;
     out.string(state_signature());
 
-    for (const double value : {m.current_time, m.previous_time_step, m.stable_step, m.initial_elastic_energy,
-                               m.local_elastic_energy, m.local_plastic_work, m.pending_absorbed_energy,
-                               m.pending_step_change_energy})
+    for (const double value : {m.current_time, m.previous_time_step, m.stable_step, m.local_elastic_energy,
+                               m.local_plastic_work, m.local_viscous_work, m.pending_absorbed_energy,
+                               m.pending_step_change_energy, m.local_damping})
       out.value(value);
     for (const auto &drive : m.drives)
       out.value(drive.reaction);
@@ -1522,13 +1691,16 @@ namespace penetrator::solver
     const EnergyBalance &e = m.energy;
     for (const double value :
          {e.kinetic, e.initial_kinetic, e.internal_work, e.elastic_energy_change, e.plastic_dissipation,
-          e.absorbed, e.gravity_work, e.external_work, e.step_change_energy})
+          e.viscous_dissipation, e.absorbed, e.damping_work, e.boundary_spring_energy, e.gravity_work,
+          e.held_load_work, e.support_work, e.external_work, e.step_change_energy})
       out.value(value);
 
     for (const auto *vector : {&m.displacement, &m.velocity, &m.internal_force, &m.external_force})
       out.array(vector->begin(), m.n_owned_dofs);
     for (const std::vector<double> *vector :
-         {&m.acceleration, &m.support_force, &m.previous_internal_force, &m.previous_external_force})
+         {&m.acceleration, &m.support_force, &m.previous_internal_force, &m.previous_external_force,
+          &m.held_load, &m.spring_force, &m.previous_spring_force, &m.previous_damping_force,
+          &m.viscous_pressure})
       out.array(vector->data(), vector->size());
 
     std::vector<double> stresses, plastic_strains;
@@ -1586,9 +1758,9 @@ namespace penetrator::solver
       {
         BinaryReader in(payload, "the " + engine_state_kind);
         in.string();
-        for (double *value : {&m.current_time, &m.previous_time_step, &m.stable_step,
-                              &m.initial_elastic_energy, &m.local_elastic_energy, &m.local_plastic_work,
-                              &m.pending_absorbed_energy, &m.pending_step_change_energy})
+        for (double *value : {&m.current_time, &m.previous_time_step, &m.stable_step, &m.local_elastic_energy,
+                              &m.local_plastic_work, &m.local_viscous_work, &m.pending_absorbed_energy,
+                              &m.pending_step_change_energy, &m.local_damping})
           *value = in.value<double>();
         for (auto &drive : m.drives)
           drive.reaction = in.value<double>();
@@ -1596,13 +1768,17 @@ namespace penetrator::solver
         EnergyBalance &e = m.energy;
         for (double *value :
              {&e.kinetic, &e.initial_kinetic, &e.internal_work, &e.elastic_energy_change,
-              &e.plastic_dissipation, &e.absorbed, &e.gravity_work, &e.external_work, &e.step_change_energy})
+              &e.plastic_dissipation, &e.viscous_dissipation, &e.absorbed, &e.damping_work,
+              &e.boundary_spring_energy,
+              &e.gravity_work, &e.held_load_work, &e.support_work, &e.external_work, &e.step_change_energy})
           *value = in.value<double>();
 
         for (auto *vector : {&m.displacement, &m.velocity, &m.internal_force, &m.external_force})
           in.array(vector->begin(), m.n_owned_dofs);
         for (std::vector<double> *vector :
-             {&m.acceleration, &m.support_force, &m.previous_internal_force, &m.previous_external_force})
+             {&m.acceleration, &m.support_force, &m.previous_internal_force, &m.previous_external_force,
+              &m.held_load, &m.spring_force, &m.previous_spring_force, &m.previous_damping_force,
+              &m.viscous_pressure})
           in.array(vector->data(), vector->size());
 
         const std::size_t n_points = m.states.size();

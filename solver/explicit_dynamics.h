@@ -77,7 +77,11 @@ namespace penetrator::solver
      * Geostatic stress sigma_zz = -rho g (z_top - z), horizontal stresses
      * K0 sigma_zz, with z_top the highest point of the mesh; the dashpot
      * boundaries get the matching support tractions so that the state is in
-     * discrete equilibrium with gravity from the first step.
+     * discrete equilibrium with gravity from the first step. With mean
+     * dilatation the cells' forces see only their mean pressure, and the
+     * out-of-balance force of the (linear) geostatic pressure is held as a
+     * constant nodal load (EnergyBalance::held_load_work books its work);
+     * held_load_ratio() measures it.
      */
     void set_geostatic_stress(double k0);
     void set_velocity(const VectorFunction &velocity);
@@ -105,6 +109,30 @@ namespace penetrator::solver
     /// Total force (N) the drive of `component` exerts on the soil in that component (0 if none),
     /// inertia of the driven nodes included.
     double drive_reaction(unsigned int component = dim - 1) const;
+
+    /**
+     * The largest held nodal load of set_geostatic_stress() over the largest
+     * nodal weight (dimensionless; 0 without mean dilatation). Collective.
+     */
+    double held_load_ratio() const;
+
+    /**
+     * Area-weighted mean of displacement component `component` (m) over the
+     * faces with `boundary_id` in the reference configuration (axisymmetric:
+     * weighted by 2 pi r), e.g. the drift of the bottom of the soil.
+     * Collective.
+     */
+    double mean_boundary_displacement(dealii::types::boundary_id boundary_id, unsigned int component) const;
+
+    /**
+     * Cundall's local non-viscous damping, for bringing the soil to rest
+     * quickly (the settling after a blow's penetration): every free dof
+     * feels -factor |F| sign(v), F its unbalanced nodal force and v its
+     * latest half-step velocity. It only ever opposes the motion, needs no
+     * frequency, and keeps central differences stable. Its work is booked in
+     * EnergyBalance::damping_work. `factor` in [0, 1), 0 switches it off.
+     */
+    void set_local_damping(double factor);
 
     /// Stable time step of the current configuration (s), safety factor included.
     double stable_time_step() const;

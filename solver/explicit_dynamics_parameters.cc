@@ -56,8 +56,9 @@ namespace penetrator::solver
                       "mean pressure at all its quadrature points (B-bar). Without it the Q1 elements lock "
                       "in nearly isochoric plastic flow: the limit load of a circular punch on a Tresca "
                       "soil comes out 47 % too high with cells of a/8 (3 % with mean dilatation). With it "
-                      "a geostatic stress drifts slightly (0.6 % of the overburden in the engine's "
-                      "geostatic test), since the forces see only the cells' mean pressures.");
+                      "the forces see only the cells' mean pressures, so a geostatic start is held in "
+                      "discrete equilibrium by a constant nodal load whose work the energy audit books "
+                      "(ExplicitDynamics::set_geostatic_stress).");
     prm.leave_subsection();
 
     prm.enter_subsection("Boundary conditions");
@@ -71,6 +72,15 @@ namespace penetrator::solver
                       List(Integer(0, 255)),
                       "Comma-separated mesh boundary ids carrying viscous Lysmer-Kuhlemeyer dashpots "
                       "(normal rho c_p, tangential rho c_s) so that waves leave the domain.");
+    prm.declare_entry("Far-field stiffness factor", geometry::default_value_text(defaults.far_field_stiffness_factor),
+                      Double(0.0),
+                      "Springs in parallel with the dashpots of the absorbing boundaries (a viscous-spring "
+                      "boundary), so that they carry static load: a dashpot alone lets the soil block creep "
+                      "down under the penetrator's weight and each blow's impulse. Per area the springs "
+                      "have the stiffness of the far soil answering a load at the surface on the axis, "
+                      "normal 2 alpha G / R and tangential alpha G / R (G the shear modulus, R the distance "
+                      "from the top of the axis); this entry is alpha, dimensionless, >= 0 (0: dashpots "
+                      "alone).");
     prm.leave_subsection();
   }
 
@@ -92,6 +102,7 @@ namespace penetrator::solver
     fixed_boundary_ids = parse_id_list(prm.get("Fixed boundary ids"));
     roller_boundary_ids = parse_id_list(prm.get("Roller boundary ids"));
     absorbing_boundary_ids = parse_id_list(prm.get("Absorbing boundary ids"));
+    far_field_stiffness_factor = prm.get_double("Far-field stiffness factor");
     prm.leave_subsection();
     validate();
   }
@@ -104,6 +115,8 @@ namespace penetrator::solver
                                linear_bulk_viscosity, "", "[0, inf)");
     geometry::require_in_range(quadratic_bulk_viscosity >= 0.0, "Time stepping/Quadratic bulk viscosity",
                                quadratic_bulk_viscosity, "", "[0, inf)");
+    geometry::require_in_range(far_field_stiffness_factor >= 0.0, "Boundary conditions/Far-field stiffness factor",
+                               far_field_stiffness_factor, "", "[0, inf)");
     geometry::require_in_range(density > 0.0, "Soil/Density", density, "kg/m^3", "(0, inf) kg/m^3");
     geometry::require_in_range(gravity >= 0.0, "Environment/Gravity", gravity, "m/s^2", "[0, inf) m/s^2");
 

@@ -33,9 +33,11 @@ namespace penetrator::solver
      * Mean dilatation (B-bar): each cell's volumetric strain increment and
      * pressure are its volume-weighted means, so that nearly isochoric flow
      * (plastic flow with small dilatancy) does not lock the Q1 elements.
-     * Off by default: the forces then see only the cells' mean pressures, so
-     * a geostatic stress (pressure linear within a cell) is no longer in
-     * exact discrete equilibrium with gravity.
+     * The forces then see only the cells' mean pressures, so a geostatic
+     * stress (pressure linear within a cell) is not in exact discrete
+     * equilibrium with gravity: set_geostatic_stress() holds the difference
+     * as a constant nodal load. Off by default in the engine; the penetrator
+     * run switches it on.
      */
     bool mean_dilatation = false;
 
@@ -45,6 +47,12 @@ namespace penetrator::solver
     std::vector<dealii::types::boundary_id> roller_boundary_ids;
     /// Boundary ids with viscous Lysmer-Kuhlemeyer dashpots (waves leave the domain).
     std::vector<dealii::types::boundary_id> absorbing_boundary_ids;
+    /**
+     * alpha of the far-field springs in parallel with the dashpots: per area
+     * normal 2 alpha G / R, tangential alpha G / R, R the distance from the
+     * top of the axis; 0 for dashpots alone.
+     */
+    double far_field_stiffness_factor = 0.0;
 
     /**
      * Declares both subsections; the defaults are the values of @p defaults,

@@ -41,3 +41,5 @@ add_gtest(test_checkpoint_engine SOURCES test_checkpoint_engine.cc DEPENDS solve
 add_gtest(test_checkpoint_engine_mpi SOURCES test_checkpoint_engine_mpi.cc DEPENDS solver solver_test_main LABELS unit MPI_RANKS 2 TIMEOUT 120)
 add_gtest(test_checkpoint_directory SOURCES test_checkpoint_directory.cc DEPENDS solver GTest::gtest_main LABELS unit)
 add_gtest(test_checkpoint_kill SOURCES test_checkpoint_kill.cc DEPENDS solver GTest::gtest LABELS unit)
+add_gtest(test_far_field_springs SOURCES test_far_field_springs.cc DEPENDS solver solver_test_main LABELS unit)
+add_gtest(test_local_damping SOURCES test_local_damping.cc DEPENDS solver solver_test_main LABELS unit)

@@ -103,7 +103,8 @@ namespace penetrator::solver::testing::checkpoint
     const EnergyBalance e = engine.energy_balance();
     for (const double value :
          {e.kinetic, e.initial_kinetic, e.internal_work, e.elastic_energy_change, e.plastic_dissipation,
-          e.absorbed, e.gravity_work, e.external_work, e.step_change_energy})
+          e.viscous_dissipation, e.absorbed, e.damping_work, e.boundary_spring_energy, e.gravity_work, e.held_load_work,
+          e.support_work, e.external_work, e.step_change_energy})
       values.push_back(value);
     const unsigned int n_nodes =
         dim == 2 ? (cells + 1) * (cells + 1) : (cells + 1) * (cells + 1) * (cells + 1);

@@ -188,7 +188,7 @@ namespace
       }
     const EnergyBalance energy = engine.energy_balance();
     const PunchResult result{final_sum / final_time, late_sum / late_time / (final_sum / final_time),
-                             kinetic_fraction, energy.viscous_dissipation() / energy.plastic_dissipation};
+                             kinetic_fraction, energy.unattributed_internal_work() / energy.plastic_dissipation};
     std::printf("  limit p/c = %.4f, plateau ratio %.4f, kinetic / plastic work <= %.1e, unaccounted work "
                 "%.1e, %u steps\n",
                 result.limit_pressure_over_c, result.plateau_ratio, result.kinetic_over_plastic_work,

@@ -48,7 +48,7 @@ namespace
       {
         engine.advance();
         const EnergyBalance e = engine.energy_balance();
-        audit.largest_unattributed = std::max(audit.largest_unattributed, std::abs(e.viscous_dissipation()));
+        audit.largest_unattributed = std::max(audit.largest_unattributed, std::abs(e.unattributed_internal_work()));
         audit.largest_residual = std::max(audit.largest_residual, std::abs(e.residual()));
       }
     audit.energy = engine.energy_balance();
@@ -68,11 +68,13 @@ TEST(EnergyAudit, PlasticWorkClosesTheBalance)
   const EnergyBalance &e = audit.energy;
   // The load must really yield the soil: measured, 38 % of the input goes into plastic work.
   EXPECT_GT(e.plastic_dissipation, 0.25 * e.external_work);
-  // Without bulk viscosity, internal work = elastic change + plastic work up to
-  // the step's trapezoidal work against the material's end-of-step plastic
-  // work sigma^{n+1} : d eps_p, a first-order difference: measured 0.6 % of
-  // the plastic work, and 0.23 % at half the step.
-  EXPECT_LT(audit.largest_unattributed, 0.02 * e.plastic_dissipation);
+  // Without bulk viscosity, the forces' trapezoidal work = the elastic change
+  // + the plastic work the material books with the midpoint stress, up to the
+  // difference between the trapezoidal nodal work and the midpoint work at the
+  // points (second order per step, first order over the run): measured 1.4e-5
+  // of the plastic work, and half that at half the step. Booking the plastic
+  // work with the end-of-step stress instead gave 0.6 % (first order per step).
+  EXPECT_LT(audit.largest_unattributed, 1e-4 * e.plastic_dissipation);
   EXPECT_LT(finer.largest_unattributed, 0.6 * audit.largest_unattributed);
   // The audit itself closes to round-off and the second-order error of the
   // midpoint rule: measured 2e-7 of the input.

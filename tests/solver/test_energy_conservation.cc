@@ -46,7 +46,7 @@ TEST(EnergyConservation, ElasticFreeVibrationKeepsTotalEnergy)
       largest_drift =
           std::max(largest_drift, std::abs(e.kinetic + e.elastic_energy_change - initial) / initial);
       largest_residual = std::max(largest_residual, std::abs(e.residual()) / initial);
-      largest_dissipation = std::max(largest_dissipation, std::abs(e.viscous_dissipation()) / initial);
+      largest_dissipation = std::max(largest_dissipation, std::abs(e.unattributed_internal_work()) / initial);
       largest_stored = std::max(largest_stored, e.elastic_energy_change / initial);
     }
   std::printf("steps %u: drift %.2e, audit residual %.2e, dissipation %.2e, largest stored %.3f\n",

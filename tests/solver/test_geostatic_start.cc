@@ -22,8 +22,14 @@ namespace
 
   constexpr double width = 2.0, height = 4.0, gravity = 9.81;
 
-  /// Largest |sigma - sigma_geostatic| over all quadrature points after `steps` steps, over rho g H.
-  double stress_drift(const bool geostatic_start, const unsigned int steps)
+  struct Drift
+  {
+    double stress;    ///< largest |sigma - sigma_geostatic| over all quadrature points, over rho g H
+    double held_load; ///< ExplicitDynamics::held_load_ratio()
+  };
+
+  /// The drift after `steps` steps.
+  Drift stress_drift(const bool geostatic_start, const unsigned int steps, const bool mean_dilatation = false)
   {
     Triangulation<2> mesh;
     GridGenerator::subdivided_hyper_rectangle(mesh, {8U, 16U}, Point<2>(0.0, 0.0), Point<2>(width, height),
@@ -32,6 +38,7 @@ namespace
     parameters.density = support::density;
     parameters.gravity = gravity;
     parameters.absorbing_boundary_ids = {support::boundary::outer, support::boundary::bottom};
+    parameters.mean_dilatation = mean_dilatation;
     // The defaults are the reference regolith of DESIGN.md (c = 8 kPa, phi = 45 deg):
     // it yields for real, so the start must not disturb it.
     const penetrator::materials::MohrCoulombParameters soil;
@@ -51,7 +58,7 @@ namespace
           expected[0][0] = expected[2][2] = k0 * expected[1][1];
           drift = std::max(drift, (state.stress - expected).norm() / overburden);
         });
-    return drift;
+    return {drift, engine.held_load_ratio()};
   }
 } // namespace
 
@@ -59,7 +66,7 @@ TEST(GeostaticStart, StressesStayAtTheGeostaticState)
 {
   // 2000 steps are ~ 30 P-wave transits of the domain: any imbalance would
   // have produced waves of the size of the overburden by then.
-  const double drift = stress_drift(true, 2000);
+  const double drift = stress_drift(true, 2000).stress;
   std::printf("geostatic start: drift %.3e of the overburden\n", drift);
   // Issue bound 1e-6; the discrete equilibrium is exact (Gauss rule exact for
   // the linear stress field, gravity on the row-sum lumped mass), so only
@@ -71,7 +78,29 @@ TEST(GeostaticStart, SwitchingGravityOnWithoutItIsDetected)
 {
   // The discriminating power of the test above: starting stress-free, the same
   // run moves far from the geostatic state.
-  const double drift = stress_drift(false, 200);
+  const double drift = stress_drift(false, 200).stress;
   std::printf("stress-free start: drift %.3e of the overburden\n", drift);
   EXPECT_GT(drift, 1e-2);
+}
+
+// With mean dilatation the forces see each cell's mean pressure, so the
+// linear geostatic pressure is out of balance at the nodes where the
+// contributions of neighbouring cells do not cancel (the top and bottom rows).
+// set_geostatic_stress() holds that imbalance as a constant load. Oracles:
+// the start stays at the geostatic state to round-off, as without mean
+// dilatation; and the held load is a correction, not the support of the
+// soil's weight: it stays well below the nodal weight (measured 0.05 of the
+// largest nodal weight on this mesh).
+// A start without the geostatic stress would need the whole weight held
+// (ratio 1), which the second bound refuses.
+TEST(GeostaticStart, MeanDilatationStartIsHeldInEquilibrium)
+{
+  const Drift drift = stress_drift(true, 2000, true);
+  std::printf("mean dilatation, geostatic start: drift %.3e of the overburden, held load %.3f of the "
+              "largest nodal weight\n",
+              drift.stress, drift.held_load);
+  EXPECT_LT(drift.stress, 1e-6);
+  EXPECT_GT(drift.held_load, 0.0);
+  EXPECT_LT(drift.held_load, 0.2);
+  EXPECT_EQ(stress_drift(true, 0, false).held_load, 0.0) << "no held load without mean dilatation";
 }

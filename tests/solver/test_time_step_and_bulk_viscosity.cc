@@ -64,7 +64,7 @@ namespace
       }
     const EnergyBalance e = engine.energy_balance();
     return {largest / jump - 1.0, std::abs(plateau / plateau_samples - jump) / jump,
-            e.viscous_dissipation() / e.external_work, std::abs(e.residual()) / e.external_work};
+            e.viscous_dissipation / e.external_work, std::abs(e.residual()) / e.external_work};
   }
 } // namespace
 
