@@ -107,15 +107,22 @@ namespace penetrator::solver
     /// The stiffness and penetration at the last step (penetration 0: not in contact).
     std::vector<double> applied_stiffness, penetration;
     std::vector<Tensor<1, dim>> tangential_force, previous_force;
+    /// The guide rod's share of previous_force, for its own work.
+    std::vector<Tensor<1, dim>> previous_rod_force;
     /// Node positions of the last step, for fly_freely().
     std::vector<Point<dim>> last_positions;
 
     Tensor<1, dim> force_on_body;
+    /// Sum over all ranks of the rod's normal forces on the soil nodes at the last step, N.
+    double rod_force = 0.0;
+    double body_damping = 0.0;
+    Tensor<1, dim> body_damping_force;
     /// 2^-40 of the body's weight at 1 m/s^2 or more (a power of two), N: the resolution of the body's force.
     double force_quantum;
     unsigned int n_active = 0;
     /// This rank's share; summed in energies().
-    double local_friction = 0.0, local_stored = 0.0, local_work_on_soil = 0.0, local_penalty_update = 0.0;
+    double local_friction = 0.0, local_stored = 0.0, local_work_on_soil = 0.0, local_penalty_update = 0.0,
+           local_rod_work = 0.0;
     /// The body's terms, the same on every rank.
     ContactEnergies body_energies;
   };
@@ -178,6 +185,7 @@ namespace penetrator::solver
     masses = engine.owned_node_masses();
     tangential_force.assign(masses.size(), Tensor<1, dim>());
     previous_force.assign(masses.size(), Tensor<1, dim>());
+    previous_rod_force.assign(masses.size(), Tensor<1, dim>());
     update_penalty();
     applied_stiffness = normal_stiffness;
     penetration.assign(masses.size(), 0.0);
@@ -264,6 +272,15 @@ namespace penetrator::solver
   }
 
   template <int dim>
+  void PenetratorContact<dim>::set_body_damping(const double coefficient)
+  {
+    if (!(coefficient >= 0.0 && std::isfinite(coefficient)))
+      throw std::invalid_argument("the body's damping coefficient = " + std::to_string(coefficient) +
+                                  " N s/m is outside the allowed range [0, inf)");
+    impl->body_damping = coefficient;
+  }
+
+  template <int dim>
   double PenetratorContact<dim>::tip_height() const
   {
     return impl->state.position[dim - 1];
@@ -294,6 +311,12 @@ namespace penetrator::solver
   }
 
   template <int dim>
+  double PenetratorContact<dim>::guide_rod_force() const
+  {
+    return impl->rod_force;
+  }
+
+  template <int dim>
   unsigned int PenetratorContact<dim>::n_active_contact_nodes() const
   {
     return impl->n_active;
@@ -303,14 +326,16 @@ namespace penetrator::solver
   ContactEnergies PenetratorContact<dim>::energies() const
   {
     const Implementation &m = *impl;
-    const double local[4] = {m.local_stored, m.local_friction, m.local_work_on_soil, m.local_penalty_update};
-    double global[4];
-    MPI_Allreduce(local, global, 4, MPI_DOUBLE, MPI_SUM, m.communicator);
+    const double local[5] = {m.local_stored, m.local_friction, m.local_work_on_soil, m.local_penalty_update,
+                             m.local_rod_work};
+    double global[5];
+    MPI_Allreduce(local, global, 5, MPI_DOUBLE, MPI_SUM, m.communicator);
     ContactEnergies energies = m.body_energies;
     energies.stored_penalty_energy = global[0];
     energies.friction_dissipation = global[1];
     energies.work_on_soil = global[2];
     energies.penalty_update_energy = global[3];
+    energies.rod_work_on_soil = global[4];
     return energies;
   }
 
@@ -343,7 +368,7 @@ namespace penetrator::solver
     // nodes started inside: one reduction per step. Integers add exactly in
     // any order, so the body moves bit for bit alike on any number of ranks
     // (see OrderIndependentSum for why that matters here).
-    std::array<std::int64_t, dim + 2> local_sums = {};
+    std::array<std::int64_t, dim + 3> local_sums = {};
     double deepest_start = 0.0;
     m.local_stored = 0.0;
     for (unsigned int i = 0; i < n_nodes; ++i)
@@ -388,7 +413,8 @@ namespace penetrator::solver
             const Tensor<1, dim> tangential_motion = relative_motion - (relative_motion * normal) * normal;
             const Tensor<1, dim> carried = history - (history * normal) * normal;
             const Tensor<1, dim> trial = carried - kt * tangential_motion;
-            const double cap = m.friction_coefficient * normal_force;
+            // The rod stands in for the symmetry axis, which carries no shear: frictionless.
+            const double cap = obstacle == Obstacle::guide_rod ? 0.0 : m.friction_coefficient * normal_force;
             const double trial_norm = trial.norm();
             Tensor<1, dim> tangential = trial;
             if (trial_norm > cap)
@@ -413,6 +439,8 @@ namespace penetrator::solver
             if (obstacle == Obstacle::penetrator)
               for (unsigned int d = 0; d < dim; ++d)
                 local_sums[d] -= std::llrint(force[d] / m.force_quantum);
+            else
+              local_sums[dim + 2] += std::llrint(normal_force / m.force_quantum);
           }
         else
           {
@@ -425,9 +453,12 @@ namespace penetrator::solver
         forces[i] = force;
         m.local_work_on_soil += 0.5 * ((m.previous_force[i] + force) * (time_step * velocities[i]));
         m.previous_force[i] = force;
+        const Tensor<1, dim> rod_force = (gap < 0.0 && obstacle == Obstacle::guide_rod) ? force : Tensor<1, dim>();
+        m.local_rod_work += 0.5 * ((m.previous_rod_force[i] + rod_force) * (time_step * velocities[i]));
+        m.previous_rod_force[i] = rod_force;
       }
 
-    std::array<std::int64_t, dim + 2> sums;
+    std::array<std::int64_t, dim + 3> sums;
     MPI_Allreduce(local_sums.data(), sums.data(), sums.size(), MPI_INT64_T, MPI_SUM, m.communicator);
     if (!m.checked_start)
       {
@@ -440,14 +471,21 @@ namespace penetrator::solver
     for (unsigned int d = 0; d < dim; ++d)
       new_force[d] = static_cast<double>(sums[d]) * m.force_quantum;
     m.n_active = static_cast<unsigned int>(sums[dim]);
+    m.rod_force = static_cast<double>(sums[dim + 2]) * m.force_quantum;
     // Held directions do no work: displacement vanishes there.
     m.body_energies.work_on_body += 0.5 * ((m.force_on_body + new_force) * displacement);
     m.body_energies.body_gravity_work -= m.body.mass * m.body.gravity * displacement[dim - 1];
     m.force_on_body = new_force;
 
-    Tensor<1, dim> acceleration = new_force / m.body.mass;
-    acceleration[dim - 1] -= m.body.gravity;
-    m.state.acceleration = m.free_part(acceleration);
+    Tensor<1, dim> unbalanced = new_force;
+    unbalanced[dim - 1] -= m.body.mass * m.body.gravity;
+    // Only a body in contact is damped: in flight it falls freely (and
+    // fly_freely() stays exact).
+    const Tensor<1, dim> damping_force =
+        new_force.norm() > 0.0 ? Tensor<1, dim>(-m.body_damping * m.free_part(m.state.velocity)) : Tensor<1, dim>();
+    m.body_energies.body_damping_work -= 0.5 * ((m.body_damping_force + damping_force) * displacement);
+    m.body_damping_force = damping_force;
+    m.state.acceleration = m.free_part((unbalanced + damping_force) / m.body.mass);
     if (time_step > 0.0)
       m.state.previous_time_step = time_step;
     m.body_energies.body_kinetic = m.body_kinetic(time_step);

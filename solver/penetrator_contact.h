@@ -70,6 +70,8 @@ namespace penetrator::solver
     double stored_penalty_energy = 0.0;
     /// Work of the contact forces on the soil (the engine books the same work in its external_work).
     double work_on_soil = 0.0;
+    /// The guide rod's part of work_on_soil.
+    double rod_work_on_soil = 0.0;
     /// Work of the contact forces on the body.
     double work_on_body = 0.0;
     /**
@@ -85,6 +87,8 @@ namespace penetrator::solver
     /// The body's kinetic energy at the start plus what set_body_velocity() changed it by (the blows).
     double body_kinetic_input = 0.0;
     double body_gravity_work = 0.0;
+    /// Work taken out of the body by its settling damping (set_body_damping), J.
+    double body_damping_work = 0.0;
     /// Kinetic energy central differences add when the step changes (EnergyBalance::step_change_energy).
     double body_step_change_energy = 0.0;
 
@@ -101,7 +105,8 @@ namespace penetrator::solver
     /// The body's own audit: zero to round-off.
     double body_residual() const
     {
-      return body_kinetic - body_kinetic_input - work_on_body - body_gravity_work - body_step_change_energy;
+      return body_kinetic + body_damping_work - body_kinetic_input - work_on_body - body_gravity_work -
+             body_step_change_energy;
     }
   };
 
@@ -109,7 +114,7 @@ namespace penetrator::solver
    * Penalty contact with Coulomb friction between the soil nodes of an
    * ExplicitDynamics engine and a rigid obstacle: the union of a rigid body
    * bounded by a RigidSurface (the penetrator, moving with the body) and a
-   * fixed guide rod r <= r0 on the axis (absent when r0 = 0). The body is
+   * fixed, frictionless guide rod r <= r0 on the axis (absent when r0 = 0). The body is
    * advanced here with the engine's time steps.
    *
    * Every step, at the soil positions x^{n+1}: the body's central-difference
@@ -118,10 +123,11 @@ namespace penetrator::solver
    * time); for every owned node the signed distance g to the obstacle (the
    * smaller of the rod's r - r0 and the penetrator's); if g < 0 a normal force
    * k_n (-g) along the obstacle's outward normal (none when g >= 0: no
-   * tension, and the node's history is dropped) and a tangential force from
-   * a stick spring k_t on the tangential relative motion dt (v - v_obstacle),
-   * added to the node's previous tangential force re-projected on the current
-   * tangent plane and capped at tan(delta) times the normal force (slip). The
+   * tension, and the node's history is dropped) and, against the penetrator,
+   * a tangential force from a stick spring k_t on the tangential relative
+   * motion dt (v - v_obstacle), added to the node's previous tangential force
+   * re-projected on the current tangent plane and capped at tan(delta) times
+   * the normal force (slip); the rod is frictionless. The
    * forces on the penetrator are summed over all ranks into its acceleration
    * a = F / M - g e_z, restricted to the free directions.
    *
@@ -181,6 +187,14 @@ namespace penetrator::solver
     void set_body_velocity(const dealii::Tensor<1, dim> &velocity);
 
     /**
+     * A viscous damper on the body for settling: while the soil touches it,
+     * the body feels -coefficient v (N s/m, >= 0; 0 switches it off); in
+     * flight it falls freely, so that fly_freely() stays exact. Its work is
+     * booked in ContactEnergies::body_damping_work.
+     */
+    void set_body_damping(double coefficient);
+
+    /**
      * Free flight: if nothing touches the penetrator (no contact force on it
      * at the last step), moves it along its exact ballistic path under its
      * weight, without stepping the soil, up to the moment its lower surface
@@ -206,6 +220,13 @@ namespace penetrator::solver
     dealii::Tensor<1, dim> contact_force_on_body() const;
     /// Its axial component, N: positive when the soil pushes the body up (resists penetration).
     double axial_contact_force() const;
+    /**
+     * Sum over the soil nodes (all ranks) of the guide rod's normal (radial)
+     * forces at the last step, N; axisymmetric: of the whole rings. The rod
+     * is frictionless (it stands in for the symmetry axis, which carries no
+     * shear), so it exerts no axial force.
+     */
+    double guide_rod_force() const;
     /// Soil nodes (all ranks) touching the penetrator or the rod at the last step.
     unsigned int n_active_contact_nodes() const;
 

@@ -4,6 +4,7 @@
 #include "geometry/rigid_surface.h"
 #include "geometry/soil_mesh.h"
 #include "solver/explicit_dynamics.h"
+#include "solver/penetration_energy_audit.h"
 #include "solver/penetrator_contact.h"
 #include "tests/solver/test_contact_support.h"
 
@@ -40,10 +41,14 @@ namespace
 //   force instead (|f_t| |slip|, inconsistent with the trapezoid) gave
 //   1.4e-4 (without the half-way update) and fails, as does any friction
 //   term left out (0.14).
-// - The whole: kinetic of soil and body + internal work + absorbed +
-//   friction + stored = initial kinetic + blows + penalty updates + gravity
-//   work + supports' work (+ the step-change terms): the engine's audit closes to round-off on
-//   its own, so the total carries the contact's 7e-5.
+// - The whole (PenetrationEnergyTerms, as the blow sequence books it): blows
+//   + gravity, supports and held load = kinetic + stored (soil, contact
+//   springs) + plastic + viscous + friction + absorbed, every term booked
+//   where it arises and the contact's work on the soil in neither list.
+//   What remains is the contact's residual above and the difference between
+//   the engine's trapezoidal nodal work and the material's midpoint work
+//   (unattributed_internal_work, second order per step). Bound 2e-4 of the
+//   impact energy (see the measured figure printed).
 TEST(ContactEnergy, ImpactAuditsClose)
 {
   Triangulation<2> mesh;
@@ -67,28 +72,54 @@ TEST(ContactEnergy, ImpactAuditsClose)
     }
   const ContactEnergies e = contact.energies();
   const EnergyBalance soil_energy = engine.energy_balance();
+  const PenetrationEnergyTerms whole = penetration_energy_terms(soil_energy, e);
   const double input = e.body_kinetic_input;
   std::printf("%u steps, tip at %.3f mm, v = %.3f m/s, %u nodes in contact at most, force %.1f N\n",
               engine.step_number(), contact.tip_height() * 1e3, contact.axial_velocity(), largest_active,
               contact.axial_contact_force());
   std::printf("input %.5f J: friction %.5f, stored %.2e, on soil %.5f, on body %.5f, gravity (body) %.2e; "
-              "plastic %.5f, absorbed %.5f\n",
+              "plastic %.5f, viscous %.5f, absorbed %.5f\n",
               input, e.friction_dissipation, e.stored_penalty_energy, e.work_on_soil, e.work_on_body,
-              e.body_gravity_work, soil_energy.plastic_dissipation, soil_energy.absorbed);
-  const double supports_work = soil_energy.external_work - e.work_on_soil;
-  const double total = soil_energy.kinetic + e.body_kinetic + soil_energy.internal_work +
-                       soil_energy.absorbed + e.friction_dissipation + e.stored_penalty_energy -
-                       e.penalty_update_energy - soil_energy.initial_kinetic - e.body_kinetic_input -
-                       soil_energy.gravity_work - e.body_gravity_work - supports_work -
-                       soil_energy.step_change_energy - e.body_step_change_energy;
-  std::printf("residuals: body %.2e, contact %.2e, engine %.2e, total %.2e J; penalty update %.2e J\n",
-              e.body_residual(), e.contact_residual(), soil_energy.residual(), total,
-              e.penalty_update_energy);
+              e.body_gravity_work, soil_energy.plastic_dissipation, soil_energy.viscous_dissipation,
+              soil_energy.absorbed);
+  std::printf("residuals: body %.2e, contact %.2e, engine %.2e, unattributed internal work %.2e, whole %.2e J; "
+              "penalty update %.2e J\n",
+              e.body_residual(), e.contact_residual(), soil_energy.residual(),
+              soil_energy.unattributed_internal_work(), whole.residual(), e.penalty_update_energy);
 
   // The impact must have done something for the audits to mean anything.
   ASSERT_GT(e.friction_dissipation, 0.01 * input);
   ASSERT_GT(soil_energy.plastic_dissipation, 0.01 * input);
   EXPECT_LT(std::abs(e.body_residual()), 1e-12 * input);
   EXPECT_LT(std::abs(e.contact_residual()), 7e-5 * input);
-  EXPECT_LT(std::abs(total), 7e-5 * input);
+  EXPECT_LT(std::abs(whole.residual()), 2e-4 * input);
+}
+
+// The whole audit is a check: a planted error makes it fail. The contact's
+// forces are applied 5 % larger than the contact computes and books them (a
+// force that is applied but not booked). The engine books the work of what
+// it applied, the contact what it computed; the difference, 5 % of the
+// contact's work on the soil, must show in the residual, far above the bound
+// of the unplanted run.
+TEST(ContactEnergy, PlantedUnbookedForceBreaksTheAudit)
+{
+  Triangulation<2> mesh;
+  geometry::create_triangulation(impact::soil_mesh(), mesh);
+  impact::Setup setup(mesh, MPI_COMM_SELF, 2.0);
+  PenetratorContact<2> &contact = setup.contact;
+  setup.engine.set_nodal_force_callback([&contact](const double time, const std::vector<Point<2>> &positions,
+                                                   const std::vector<Tensor<1, 2>> &velocities,
+                                                   std::vector<Tensor<1, 2>> &forces) {
+    contact.apply(time, positions, velocities, forces);
+    for (Tensor<1, 2> &force : forces)
+      force *= 1.05;
+  });
+  while (setup.engine.time() < 3e-3)
+    setup.engine.advance();
+  const ContactEnergies e = contact.energies();
+  const PenetrationEnergyTerms whole = penetration_energy_terms(setup.engine.energy_balance(), e);
+  std::printf("planted 5 %% force: residual %.2e J of an input %.5f J, contact work on the soil %.5f J\n",
+              whole.residual(), e.body_kinetic_input, e.work_on_soil);
+  EXPECT_GT(std::abs(whole.residual()), 0.02 * std::abs(e.work_on_soil));
+  EXPECT_GT(std::abs(whole.residual()), 10.0 * 2e-4 * e.body_kinetic_input);
 }
