@@ -18,9 +18,36 @@ namespace penetrator::impact
                       Bool(),
                       "Whether the run drives the finite-element penetrator blow by blow (false: the "
                       "closed-form model only, which takes a second).");
+    prm.declare_entry("Settling", defaults.settling == Settling::damped ? "damped" : "full dynamics",
+                      dealii::Patterns::Selection("damped|full dynamics"),
+                      "How a blow comes to rest once its penetration is over. The penetration runs from the "
+                      "strike through the rebounds and re-landings that still yield the soil: it ends at the "
+                      "first stop of the penetrator (a velocity reversal from down to up) whose descent did "
+                      "less plastic work than the elastic re-landing fraction of W. 'damped' then switches "
+                      "on Cundall's local damping on the soil (every free degree of freedom feels "
+                      "-f |F| sign(v), F its unbalanced force, f the settling damping factor) and a viscous "
+                      "damper on the penetrator while it touches the soil (the settling damping ratio times "
+                      "the critical 2 sqrt(k M), k = 2 E a / (1 - nu^2) the elastic stiffness of a rigid "
+                      "punch of the nose's radius a at the buried length); their work is booked in the "
+                      "audit (damping_work_J). 'full dynamics' lets the penetrator rebound and re-land "
+                      "undamped and waits for the waves to leave through the absorbing boundaries.");
+    prm.declare_entry("Settling damping factor", geometry::default_value_text(defaults.settling_damping_factor),
+                      Double(),
+                      "Cundall's local damping factor f on the soil in a damped settling. Unit: "
+                      "dimensionless. Range: [0, 1); 0.8 is the usual choice for static convergence.");
+    prm.declare_entry("Settling damping ratio", geometry::default_value_text(defaults.settling_damping_ratio),
+                      Double(),
+                      "The penetrator's damper in a damped settling over the critical damping of the "
+                      "penetrator on the soil's elastic stiffness. Unit: dimensionless. Range: (0, inf).");
+    prm.declare_entry("Elastic re-landing fraction",
+                      geometry::default_value_text(defaults.elastic_relanding_fraction), Double(),
+                      "A descent of the penetrator (from the strike or a stop to the next stop) that does "
+                      "less plastic work than this fraction of W counts as an elastic re-landing: the "
+                      "penetration is over at its stop. Unit: dimensionless. Range: (0, 1).");
     prm.declare_entry("Rest velocity", geometry::default_value_text(defaults.rest_velocity), Double(),
-                      "A blow is over when the penetrator has moved slower than this, and the soil's kinetic "
-                      "energy has stayed below its threshold, for the rest hold time. Unit: m/s. "
+                      "A blow is over when the penetrator has moved slower than this while resting on the "
+                      "soil (touching it, when it has weight), and the soil's kinetic energy has stayed below "
+                      "its threshold, for the rest hold time. Unit: m/s. "
                       "Range: (0, inf).");
     prm.declare_entry("Rest kinetic energy fraction",
                       geometry::default_value_text(defaults.rest_kinetic_energy_fraction), Double(),
@@ -50,6 +77,10 @@ namespace penetrator::impact
     const std::string s = "Blow sequence/";
     prm.enter_subsection("Blow sequence");
     run_finite_element_model = prm.get_bool("Run finite-element model");
+    settling = prm.get("Settling") == "damped" ? Settling::damped : Settling::full_dynamics;
+    settling_damping_factor = prm.get_double("Settling damping factor");
+    settling_damping_ratio = prm.get_double("Settling damping ratio");
+    elastic_relanding_fraction = prm.get_double("Elastic re-landing fraction");
     rest_kinetic_energy_fraction = prm.get_double("Rest kinetic energy fraction");
     rest_velocity = prm.get_double("Rest velocity");
     rest_hold_time = prm.get_double("Rest hold time");
@@ -58,6 +89,10 @@ namespace penetrator::impact
     sub_blow_frame_interval = prm.get_double("Sub-blow frame interval");
     prm.leave_subsection();
     check_parameter_range(s + "Rest kinetic energy fraction", rest_kinetic_energy_fraction, "",
+                          {0.0, false, 1.0, false});
+    check_parameter_range(s + "Settling damping factor", settling_damping_factor, "", {0.0, true, 1.0, false});
+    check_parameter_range(s + "Settling damping ratio", settling_damping_ratio, "", positive());
+    check_parameter_range(s + "Elastic re-landing fraction", elastic_relanding_fraction, "",
                           {0.0, false, 1.0, false});
     check_parameter_range(s + "Rest velocity", rest_velocity, "m/s", positive());
     check_parameter_range(s + "Rest hold time", rest_hold_time, "s", positive());

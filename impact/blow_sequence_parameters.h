@@ -12,14 +12,33 @@ namespace penetrator::impact
    * "Blow sequence".
    *
    * A blow ends when, for rest_hold_time without a break, the penetrator has
-   * moved slower than rest_velocity and the soil's kinetic energy has stayed
+   * moved slower than rest_velocity, resting on the soil (touching it, when
+   * it has weight), and the soil's kinetic energy has stayed
    * below rest_kinetic_energy_fraction * W: the hold time keeps a momentary
    * turning point of a rebound, or a penetrator that has only begun to sink
    * under its weight, from passing for one at rest.
    */
   struct BlowSequenceParameters
   {
+    /**
+     * How a blow comes to rest once its penetration is over (see BlowPhases):
+     * in full dynamics, or damped: Cundall's local damping on the soil and a
+     * critically damped penetrator, which take the remaining elastic motion
+     * out quickly. A real mole's next blow comes seconds later, on a soil at
+     * rest; how fast the model gets there is a numerical choice.
+     */
+    enum class Settling
+    {
+      damped,
+      full_dynamics
+    };
+
     bool run_finite_element_model = true;
+    Settling settling = Settling::damped;
+    double settling_damping_factor = 0.8; ///< Cundall's factor on the soil, in [0, 1)
+    double settling_damping_ratio = 1.0;  ///< the penetrator's damper over critical, (0, inf)
+    /// Plastic work of a descent, over W, below which a re-landing counts as elastic, (0, 1).
+    double elastic_relanding_fraction = 0.01;
     double rest_kinetic_energy_fraction = 1e-3;
     double rest_velocity = 0.01; ///< m/s
     double rest_hold_time = 2e-3;       ///< s, > 0

@@ -12,13 +12,19 @@ namespace penetrator::impact
       out.precision(12);
       out << "blow,depth_m,increment_m,peak_force_N,plastic_work_J,friction_work_J,absorbed_J,"
              "energy_residual_J,impact_energy_J,elastic_energy_change_J,kinetic_energy_change_J,"
-             "gravity_work_J,viscous_work_J,simulated_time_s,steps,min_scaled_jacobian\n";
+             "gravity_work_J,viscous_work_J,simulated_time_s,steps,min_scaled_jacobian,rod_work_J,"
+             "peak_rod_force_N,bottom_displacement_m,bottom_drift_m,damping_work_J,first_stop_depth_m,"
+             "stops,penetration_steps,penetration_time_s,settling_steps,settling_time_s,flight_time_s\n";
       for (const BlowRecord &r : records)
         out << r.blow << ',' << r.depth << ',' << r.increment << ',' << r.peak_force << ',' << r.plastic_work
             << ',' << r.friction_work << ',' << r.absorbed << ',' << r.energy_residual << ','
             << r.impact_energy << ',' << r.elastic_energy_change << ',' << r.kinetic_energy_change << ','
             << r.gravity_work << ',' << r.viscous_work << ',' << r.simulated_time << ',' << r.steps << ','
-            << r.min_scaled_jacobian << '\n';
+            << r.min_scaled_jacobian << ',' << r.rod_work << ',' << r.peak_rod_force << ','
+            << r.bottom_displacement << ',' << r.bottom_drift << ',' << r.damping_work << ','
+            << r.phases.first_stop_depth << ',' << r.phases.stops << ',' << r.phases.penetration_steps << ','
+            << r.phases.penetration_time << ',' << r.phases.settling_steps << ',' << r.phases.settling_time
+            << ',' << r.phases.flight_time << '\n';
     });
   }
 

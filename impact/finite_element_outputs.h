@@ -13,7 +13,11 @@ namespace penetrator::impact
    * friction_work_J,absorbed_J,energy_residual_J, then the audit's other
    * terms (impact_energy_J,elastic_energy_change_J,kinetic_energy_change_J,
    * gravity_work_J,viscous_work_J) and simulated_time_s,steps,
-   * min_scaled_jacobian. Blow 0 is the settling under the weight.
+   * min_scaled_jacobian, the guide rod's rod_work_J,peak_rod_force_N, and
+   * the far field's bottom_displacement_m,bottom_drift_m, the settling's
+   * damping_work_J, and where the steps went (BlowPhases): first_stop_depth_m,
+   * penetration_steps,penetration_time_s,settling_steps,settling_time_s,
+   * flight_time_s. Blow 0 is the settling under the weight.
    */
   void write_depth_vs_impact_csv(const std::string &path, const std::vector<BlowRecord> &records);
 

@@ -5,6 +5,7 @@
 #include "geometry/rigid_surface.h"
 #include "geometry/soil_mesh.h"
 #include "solver/explicit_dynamics.h"
+#include "solver/penetration_energy_audit.h"
 #include "solver/penetrator_contact.h"
 #include "solver/penetrator_surface_output.h"
 #include "solver/plastic_zone.h"
@@ -20,17 +21,12 @@ namespace penetrator::impact
 {
   namespace
   {
-    // The cumulative energy terms the per-blow audit takes differences of.
+    // The cumulative terms the per-blow audit takes differences of.
     struct EnergyTotals
     {
-      double kinetic = 0.0; ///< soil and penetrator, less the step-change energy of central differences
-      double stored = 0.0;  ///< soil elastic energy change plus contact springs
-      double plastic = 0.0;
-      double friction = 0.0;
-      double absorbed = 0.0;
-      double gravity = 0.0; ///< gravity on soil and penetrator, and the supports of the soil's weight
-      double internal = 0.0;
-      double soil_elastic = 0.0;
+      solver::PenetrationEnergyTerms terms;
+      double rod_work = 0.0;
+      double bottom_displacement = 0.0; ///< mean vertical displacement of the soil's bottom, m
     };
   } // namespace
 
@@ -40,8 +36,10 @@ namespace penetrator::impact
 
     EnergyTotals energy_totals() const;
     double kinetic_energy() const;
+    /// The viscous damper on the penetrator during a damped settling, N s/m.
+    double settling_body_damping() const;
     /// Runs from the current state until rest; the body's velocity is already set.
-    BlowRecord run_until_rest(unsigned int blow, double impact_energy, const EnergyTotals &before,
+    BlowRecord run_until_rest(unsigned int blow, const EnergyTotals &before,
                               const std::function<void(double)> &frame_writer);
 
     RunParameters parameters;
@@ -94,6 +92,24 @@ namespace penetrator::impact
         parameters.soil.interface_friction_angle, parameters.engine.cfl_safety_factor, body, start);
   }
 
+  double FiniteElementPenetration::Implementation::settling_body_damping() const
+  {
+    // Critical damping 2 sqrt(k M) of the penetrator on the soil's elastic
+    // stiffness, taken as that of a rigid circular punch on an elastic half
+    // space (Sneddon): k = 2 E a / (1 - nu^2), a the nose's radius at the
+    // buried length (the shell radius once the nose is buried).
+    const auto &penetrator = parameters.penetrator;
+    const geometry::PenetratorShape shape(penetrator.shell_radius, penetrator.caliber_radius_head,
+                                          penetrator.total_length);
+    const double buried = std::clamp(-contact->tip_height(), 0.0, shape.nose.length());
+    const double contact_radius =
+        std::max(shape.nose.radius_at_height(buried), parameters.soil_domain.guide_rod_radius);
+    const auto &soil_parameters = parameters.soil.mohr_coulomb;
+    const double stiffness = 2.0 * soil_parameters.youngs_modulus * contact_radius /
+                             (1.0 - soil_parameters.poissons_ratio * soil_parameters.poissons_ratio);
+    return 2.0 * parameters.blow_sequence.settling_damping_ratio * std::sqrt(stiffness * penetrator.mass);
+  }
+
   double FiniteElementPenetration::Implementation::kinetic_energy() const
   {
     return soil->energy_balance().kinetic + contact->energies().body_kinetic;
@@ -101,25 +117,16 @@ namespace penetrator::impact
 
   EnergyTotals FiniteElementPenetration::Implementation::energy_totals() const
   {
-    const solver::EnergyBalance s = soil->energy_balance();
     const solver::ContactEnergies c = contact->energies();
     EnergyTotals e;
-    e.kinetic = s.kinetic + c.body_kinetic - s.step_change_energy - c.body_step_change_energy;
-    e.soil_elastic = s.elastic_energy_change;
-    // Re-scaling the penalty springs at a blow's start changes their energy without work.
-    e.stored = s.elastic_energy_change + c.stored_penalty_energy - c.penalty_update_energy;
-    e.plastic = s.plastic_dissipation;
-    e.friction = c.friction_dissipation;
-    e.absorbed = s.absorbed;
-    // The engine's external work is the contact's work on the soil plus the
-    // work of the supports that carry the geostatic stress at the far boundaries.
-    e.gravity = s.gravity_work + c.body_gravity_work + (s.external_work - c.work_on_soil);
-    e.internal = s.internal_work;
+    e.terms = solver::penetration_energy_terms(soil->energy_balance(), c);
+    e.rod_work = c.rod_work_on_soil;
+    e.bottom_displacement = soil->mean_boundary_displacement(geometry::soil_boundary_id::bottom, 1);
     return e;
   }
 
   BlowRecord FiniteElementPenetration::Implementation::run_until_rest(
-      const unsigned int blow, const double impact_energy, const EnergyTotals &before,
+      const unsigned int blow, const EnergyTotals &before,
       const std::function<void(double)> &frame_writer)
   {
     const auto &sequence = parameters.blow_sequence;
@@ -132,15 +139,50 @@ namespace penetrator::impact
     // The soil's kinetic energy is sampled every few steps: the hold time spans hundreds.
     constexpr unsigned int steps_between_rest_tests = 10;
     unsigned int steps = 0, frames_written = 0;
-    double peak_force = 0.0;
+    double peak_force = 0.0, peak_rod_force = 0.0;
     double quiet_since = -1.0;
     double flight_time = 0.0;
+    // The penetrator stops where its velocity turns from down to up. The
+    // penetration is over at the first stop whose descent (since the strike
+    // or the previous stop) did less plastic work than Blow sequence/Elastic
+    // re-landing fraction of W: rebounds and re-landings that still yield
+    // the soil belong to it.
+    bool penetrating = true, moved_down = false;
+    double plastic_at_last_stop = soil->energy_balance().plastic_dissipation;
+    BlowPhases phases;
+    const bool damped_settling = sequence.settling == BlowSequenceParameters::Settling::damped;
     for (;;)
       {
         soil->advance();
         ++steps;
         const double force = contact->axial_contact_force();
         peak_force = std::max(peak_force, force);
+        peak_rod_force = std::max(peak_rod_force, contact->guide_rod_force());
+        if (penetrating)
+          {
+            if (contact->axial_velocity() < 0.0)
+              moved_down = true;
+            else if (moved_down)
+              {
+                moved_down = false;
+                ++phases.stops;
+                if (phases.stops == 1)
+                  phases.first_stop_depth = -contact->tip_height();
+                const double plastic = soil->energy_balance().plastic_dissipation;
+                if (plastic - plastic_at_last_stop < sequence.elastic_relanding_fraction * reference_energy)
+                  {
+                    penetrating = false;
+                    phases.penetration_steps = steps;
+                    phases.penetration_time = soil->time() - start_time + flight_time;
+                    if (damped_settling)
+                      {
+                        soil->set_local_damping(sequence.settling_damping_factor);
+                        contact->set_body_damping(settling_body_damping());
+                      }
+                  }
+                plastic_at_last_stop = plastic;
+              }
+          }
         // A rebounding penetrator flies clear of a soil at rest: its flight is
         // exact without stepping the soil (PenetratorContact::fly_freely).
         if (force == 0.0 && soil->energy_balance().kinetic < rest_energy)
@@ -155,9 +197,12 @@ namespace penetrator::impact
             frame_writer(time_in_blow);
           }
 
-        // At rest: the penetrator slower than the rest velocity at every step
-        // of the hold time, and the soil's kinetic energy below its threshold.
-        if (std::abs(contact->axial_velocity()) >= sequence.rest_velocity)
+        // At rest: the penetrator slower than the rest velocity and resting on
+        // the soil (a heavy penetrator at the top of a rebound is slow, but
+        // in the air) at every step of the hold time, and the soil's kinetic
+        // energy below its threshold.
+        const bool supported = weight_gravity == 0.0 || force > 0.0;
+        if (std::abs(contact->axial_velocity()) >= sequence.rest_velocity || !supported)
           quiet_since = -1.0;
         else if (steps % steps_between_rest_tests == 0)
           {
@@ -180,24 +225,41 @@ namespace penetrator::impact
           }
       }
 
+    soil->set_local_damping(0.0);
+    contact->set_body_damping(0.0);
+    if (penetrating)
+      {
+        phases.penetration_steps = steps;
+        phases.penetration_time = soil->time() - start_time + flight_time;
+      }
+    if (phases.stops == 0)
+      phases.first_stop_depth = -contact->tip_height();
+    phases.settling_steps = steps - phases.penetration_steps;
+    phases.settling_time = soil->time() - start_time + flight_time - phases.penetration_time;
+    phases.flight_time = flight_time;
+
     const EnergyTotals after = energy_totals();
+    const solver::PenetrationEnergyTerms &a = after.terms, &b = before.terms;
     BlowRecord record;
     record.blow = blow;
     record.depth = -contact->tip_height();
     record.increment = record.depth - start_depth;
     record.peak_force = peak_force;
-    record.impact_energy = impact_energy;
-    record.plastic_work = after.plastic - before.plastic;
-    record.friction_work = after.friction - before.friction;
-    record.absorbed = after.absorbed - before.absorbed;
-    record.elastic_energy_change = after.stored - before.stored;
-    record.kinetic_energy_change = after.kinetic - before.kinetic;
-    record.gravity_work = after.gravity - before.gravity;
-    record.viscous_work =
-        (after.internal - before.internal) - (after.soil_elastic - before.soil_elastic) - record.plastic_work;
-    record.energy_residual = record.impact_energy + record.gravity_work -
-                             (record.plastic_work + record.friction_work + record.absorbed +
-                              record.elastic_energy_change + record.kinetic_energy_change);
+    record.impact_energy = a.input - b.input;
+    record.plastic_work = a.plastic - b.plastic;
+    record.viscous_work = a.viscous - b.viscous;
+    record.damping_work = a.damping - b.damping;
+    record.phases = phases;
+    record.friction_work = a.friction - b.friction;
+    record.absorbed = a.absorbed - b.absorbed;
+    record.elastic_energy_change = a.stored - b.stored;
+    record.kinetic_energy_change = a.kinetic - b.kinetic;
+    record.gravity_work = a.gravity - b.gravity;
+    record.energy_residual = a.residual() - b.residual();
+    record.rod_work = after.rod_work - before.rod_work;
+    record.peak_rod_force = peak_rod_force;
+    record.bottom_displacement = after.bottom_displacement;
+    record.bottom_drift = after.bottom_displacement - before.bottom_displacement;
     record.simulated_time = soil->time() - start_time + flight_time;
     record.steps = steps;
     record.min_scaled_jacobian = geometry::compute_mesh_quality(triangulation).min_scaled_jacobian;
@@ -214,20 +276,18 @@ namespace penetrator::impact
   BlowRecord FiniteElementPenetration::settle()
   {
     const EnergyTotals before = impl->energy_totals();
-    return impl->run_until_rest(0, 0.0, before, {});
+    return impl->run_until_rest(0, before, {});
   }
 
   BlowRecord FiniteElementPenetration::strike(const unsigned int blow,
                                               const std::function<void(double)> &frame_writer)
   {
     const EnergyTotals before = impl->energy_totals();
-    const double input_before = impl->contact->energies().body_kinetic_input;
     const double mass = impl->parameters.penetrator.mass;
     dealii::Tensor<1, 2> strike;
     strike[1] = -std::sqrt(2.0 * impl->parameters.impacts.impact_energy / mass);
     impl->contact->set_body_velocity(strike);
-    const double impact_energy = impl->contact->energies().body_kinetic_input - input_before;
-    return impl->run_until_rest(blow, impact_energy, before, frame_writer);
+    return impl->run_until_rest(blow, before, frame_writer);
   }
 
   double FiniteElementPenetration::tip_depth() const

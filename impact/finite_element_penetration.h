@@ -10,6 +10,27 @@
 namespace penetrator::impact
 {
   /**
+   * Where a blow's steps go. The penetration runs from the strike through
+   * the rebounds and re-landings that still yield the soil, to the first
+   * stop (velocity reversal from down to up) whose descent did less plastic
+   * work than Blow sequence/Elastic re-landing fraction of W; the settling
+   * from there to rest, in full dynamics or damped (Blow sequence/Settling).
+   * Rebound flights of a penetrator clear of a quiet soil are not stepped
+   * (flight_time; included in the phases' times).
+   */
+  struct BlowPhases
+  {
+    /// The penetrator's stops (velocity reversals from down to up) in the penetration.
+    unsigned int stops = 0;
+    unsigned int penetration_steps = 0;
+    double penetration_time = 0.0; ///< s
+    double first_stop_depth = 0.0; ///< tip depth at the first stop, m
+    unsigned int settling_steps = 0;
+    double settling_time = 0.0; ///< s, stepped
+    double flight_time = 0.0;   ///< s, ballistic, not stepped
+  };
+
+  /**
    * What one blow did, in SI units; energies of the whole body of revolution,
    * summed over the blow (from the strike to rest).
    */
@@ -24,19 +45,32 @@ namespace penetrator::impact
     double plastic_work = 0.0;
     double friction_work = 0.0;
     double absorbed = 0.0;              ///< by the absorbing far boundaries
-    double elastic_energy_change = 0.0; ///< soil stresses plus contact springs
+    double elastic_energy_change = 0.0; ///< soil stresses, far-field springs and contact springs
     double kinetic_energy_change = 0.0; ///< soil and penetrator, after the strike to rest
     /// Work of gravity on soil and penetrator and of the supports that carry the soil's weight.
     double gravity_work = 0.0;
-    /// Internal work neither stored nor plastic (bulk viscosity, mostly); part of the residual.
+    /// Work of the bulk viscosity, booked at the quadrature points.
     double viscous_work = 0.0;
+    /// Work of the settling damping on soil and penetrator.
+    double damping_work = 0.0;
     /**
-     * impact_energy - (plastic + friction + absorbed + elastic change +
-     * kinetic change - gravity work): what the audit cannot account for.
+     * impact_energy - (plastic + viscous + friction + absorbed + elastic
+     * change + kinetic change - gravity work), every term booked where it
+     * arises: what the audit cannot account for (time discretisation, and
+     * any error in the forces or the stress update).
      */
     double energy_residual = 0.0;
-    double simulated_time = 0.0; ///< s
+    /// Work of the (frictionless) guide rod on the soil, J; part of the contact's terms.
+    double rod_work = 0.0;
+    /// Largest sum of the rod's radial ring forces on the soil during the blow, N.
+    double peak_rod_force = 0.0;
+    /// Mean vertical displacement of the soil's bottom boundary at rest, m (positive up).
+    double bottom_displacement = 0.0;
+    /// Its change over the blow, m.
+    double bottom_drift = 0.0;
+    double simulated_time = 0.0; ///< s, stepped and ballistic
     unsigned int steps = 0;
+    BlowPhases phases;
     double min_scaled_jacobian = 0.0; ///< of the soil mesh at rest
   };
 

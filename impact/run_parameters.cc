@@ -250,6 +250,10 @@ namespace penetrator::impact
     // Waves of each blow leave through the bottom and the far side.
     engine_defaults.absorbing_boundary_ids = {geometry::soil_boundary_id::bottom,
                                               geometry::soil_boundary_id::outer_side};
+    // Their springs carry the static load, so the block does not creep under the weight.
+    engine_defaults.far_field_stiffness_factor = 1.0;
+    // Plastic flow at phi = 45 deg is nearly a volume constraint: Q1 without mean dilatation locks.
+    engine_defaults.mean_dilatation = true;
     solver::ExplicitDynamicsParameters::declare_parameters(prm, engine_defaults);
     solver::ContactParameters::declare_parameters(prm);
     BlowSequenceParameters::declare_parameters(prm);
