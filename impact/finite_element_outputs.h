@@ -14,7 +14,12 @@ namespace penetrator::impact
    * terms (impact_energy_J,elastic_energy_change_J,kinetic_energy_change_J,
    * gravity_work_J,viscous_work_J) and simulated_time_s,steps,
    * min_scaled_jacobian,max_aspect_ratio (of the soil mesh in its current,
-   * deformed configuration at rest). Blow 0 is the settling under the weight.
+   * deformed configuration at rest), the guide rod's rod_work_J,
+   * peak_rod_force_N, the far field's bottom_displacement_m,bottom_drift_m,
+   * the settling's damping_work_J, and where the steps went (BlowPhases):
+   * first_stop_depth_m,stops,penetration_steps,penetration_time_s,
+   * settling_steps,settling_time_s,flight_time_s. Blow 0 is the settling
+   * under the weight.
    */
   void write_depth_vs_impact_csv(const std::string &path, const std::vector<BlowRecord> &records);
 

@@ -43,3 +43,5 @@ add_gtest(test_checkpoint_directory SOURCES test_checkpoint_directory.cc DEPENDS
 add_gtest(test_checkpoint_kill SOURCES test_checkpoint_kill.cc DEPENDS solver GTest::gtest LABELS unit)
 add_gtest(test_current_mesh_quality SOURCES test_current_mesh_quality.cc DEPENDS solver solver_test_main LABELS unit
   MPI_RANKS 2 TIMEOUT 60)
+add_gtest(test_far_field_springs SOURCES test_far_field_springs.cc DEPENDS solver solver_test_main LABELS unit)
+add_gtest(test_local_damping SOURCES test_local_damping.cc DEPENDS solver solver_test_main LABELS unit)
