@@ -118,6 +118,26 @@ namespace penetrator::solver
     double local_friction = 0.0, local_stored = 0.0, local_work_on_soil = 0.0, local_penalty_update = 0.0;
     /// The body's terms, the same on every rank.
     ContactEnergies body_energies;
+
+    /// Set by prescribe_axial_velocity(): the body moves at its velocity whatever the force.
+    bool velocity_prescribed = false;
+    /// The force on the body at the previous step, for the drive's midpoint-rule work.
+    Tensor<1, dim> drive_previous_force;
+
+    /**
+     * With a prescribed velocity, at the end of apply(): books the drive's
+     * work over the step's @p displacement (the force that cancels contact
+     * and weight) and cancels the acceleration. Nothing for a free body.
+     */
+    void hold_prescribed_velocity(const Tensor<1, dim> &displacement)
+    {
+      if (!velocity_prescribed)
+        return;
+      body_energies.drive_work -= 0.5 * ((drive_previous_force + force_on_body) * displacement) -
+                                  body.mass * body.gravity * displacement[dim - 1];
+      drive_previous_force = force_on_body;
+      state.acceleration = Tensor<1, dim>();
+    }
   };
 
   template <int dim>
@@ -448,6 +468,7 @@ namespace penetrator::solver
     Tensor<1, dim> acceleration = new_force / m.body.mass;
     acceleration[dim - 1] -= m.body.gravity;
     m.state.acceleration = m.free_part(acceleration);
+    m.hold_prescribed_velocity(displacement);
     if (time_step > 0.0)
       m.state.previous_time_step = time_step;
     m.body_energies.body_kinetic = m.body_kinetic(time_step);
@@ -497,6 +518,60 @@ namespace penetrator::solver
         m.body_energies.body_gravity_work -= m.body.mass * g * drop;
         return flight;
       }
+  }
+
+  template <int dim>
+  void PenetratorContact<dim>::prescribe_axial_velocity(const double velocity)
+  {
+    Implementation &m = *impl;
+    if (m.body.free_directions != RigidBody<dim>::axis_only())
+      throw std::invalid_argument("a prescribed axial velocity needs a body free along the axis only");
+    Tensor<1, dim> axial;
+    axial[dim - 1] = velocity;
+    set_body_velocity(axial);
+    // From now on the body does not accelerate; the estimate 1/2 M v (v + dt a)
+    // changes with a, and the drive books that too.
+    const double before = m.body_kinetic(m.state.previous_time_step);
+    m.state.acceleration = Tensor<1, dim>();
+    const double after = m.body_kinetic(m.state.previous_time_step);
+    m.body_energies.body_kinetic_input += after - before;
+    m.body_energies.body_kinetic = after;
+    m.velocity_prescribed = true;
+    m.drive_previous_force = m.force_on_body;
+  }
+
+  template <int dim>
+  std::array<double, 2> PenetratorContact<dim>::axial_contact_force_parts() const
+  {
+    const Implementation &m = *impl;
+    Tensor<1, dim> lateral_offset = m.state.position;
+    lateral_offset[dim - 1] = 0.0;
+    const double tip = m.state.position[dim - 1];
+    // In force quanta, as apply() sums them: {nose, shell}.
+    std::int64_t local[2] = {0, 0};
+    for (unsigned int i = 0; i < m.last_positions.size(); ++i)
+      {
+        if (!(m.penetration[i] > 0.0))
+          continue;
+        const Point<dim> &x = m.last_positions[i];
+        double rod_gap = std::numeric_limits<double>::infinity();
+        if (m.guide_rod_radius > 0.0)
+          {
+            Tensor<1, dim> direction;
+            rod_gap = radial_direction(x, direction) - m.guide_rod_radius;
+          }
+        const Point<dim> body_frame_point = x - lateral_offset;
+        if (!m.near_penetrator(body_frame_point))
+          continue;
+        const geometry::SurfaceProjection<dim> projection = m.surface.project(body_frame_point, tip);
+        if (!(projection.signed_distance < rod_gap))
+          continue; // the rod's node
+        const std::int64_t quanta = -std::llrint(m.previous_force[i][dim - 1] / m.force_quantum);
+        local[projection.part == geometry::PenetratorPart::nose ? 0 : 1] += quanta;
+      }
+    std::int64_t global[2];
+    MPI_Allreduce(local, global, 2, MPI_INT64_T, MPI_SUM, m.communicator);
+    return {{static_cast<double>(global[0]) * m.force_quantum, static_cast<double>(global[1]) * m.force_quantum}};
   }
 
   template class PenetratorContact<2>;

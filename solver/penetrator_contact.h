@@ -87,6 +87,14 @@ namespace penetrator::solver
     double body_gravity_work = 0.0;
     /// Kinetic energy central differences add when the step changes (EnergyBalance::step_change_energy).
     double body_step_change_energy = 0.0;
+    /**
+     * Work of the drive that holds a prescribed velocity
+     * (PenetratorContact::prescribe_axial_velocity()) on the body: the force
+     * that cancels contact and weight, so per step -(1/2 (f^n + f^{n+1}) -
+     * M g e_z) . dt v^{n+1/2}, the same midpoint rule as work_on_body. 0 for
+     * a free body.
+     */
+    double drive_work = 0.0;
 
     /**
      * The contact's own audit, zero but for the time discretisation of the
@@ -101,7 +109,8 @@ namespace penetrator::solver
     /// The body's own audit: zero to round-off.
     double body_residual() const
     {
-      return body_kinetic - body_kinetic_input - work_on_body - body_gravity_work - body_step_change_energy;
+      return body_kinetic - body_kinetic_input - work_on_body - body_gravity_work - body_step_change_energy -
+             drive_work;
     }
   };
 
@@ -221,6 +230,30 @@ namespace penetrator::solver
     void apply(double time, const std::vector<dealii::Point<dim>> &positions,
                const std::vector<dealii::Tensor<1, dim>> &velocities,
                std::vector<dealii::Tensor<1, dim>> &forces);
+
+    /**
+     * Drives the body kinematically from now on: its axial velocity is @p
+     * velocity (m/s, positive up; e.g. -0.05 pushes it into the soil at 5
+     * cm/s) whatever the force on it, as by a stiff drive. The contact force
+     * is still computed and summed (axial_contact_force()), but the body does
+     * not accelerate; the drive's work on it is booked in
+     * ContactEnergies::drive_work, the change of kinetic energy this call
+     * makes in body_kinetic_input. For a body free along the axis only;
+     * throws std::invalid_argument otherwise. Not for use with fly_freely().
+     */
+    void prescribe_axial_velocity(double velocity);
+
+    /**
+     * The axial contact force on the penetrator at the last step split by the
+     * part of its surface the soil nodes touch: {nose, shell}, N, positive up.
+     * A node counts for the part of the closest point of its projection on
+     * the RigidSurface (the top face, never touched by the soil before the
+     * penetrator is buried, counts for the shell). Recomputed from the nodes'
+     * last positions and forces with the obstacle choice of apply(), in the
+     * same fixed-point quanta, so that nose + shell equals
+     * axial_contact_force() exactly when the two agree. Collective.
+     */
+    std::array<double, 2> axial_contact_force_parts() const;
 
   private:
     struct Implementation;

@@ -33,6 +33,7 @@ add_gtest(test_energy_audit_variable_step SOURCES test_energy_audit_variable_ste
 add_gtest(test_inverted_element_mpi SOURCES test_inverted_element_mpi.cc DEPENDS solver solver_test_main LABELS unit MPI_RANKS 2 TIMEOUT 60)
 add_gtest(test_contact_sliding_block SOURCES test_contact_sliding_block.cc DEPENDS solver solver_test_main LABELS unit)
 add_gtest(test_contact_energy SOURCES test_contact_energy.cc DEPENDS solver solver_test_main LABELS unit)
+add_gtest(test_contact_prescribed_velocity SOURCES test_contact_prescribed_velocity.cc DEPENDS solver solver_test_main LABELS unit)
 add_gtest(test_contact_refusals SOURCES test_contact_refusals.cc DEPENDS solver solver_test_main LABELS unit)
 add_gtest(test_contact_mpi SOURCES test_contact_mpi.cc DEPENDS solver solver_test_main LABELS unit MPI_RANKS 2 TIMEOUT 120)
 add_gtest(test_contact_flat_punch SOURCES test_contact_flat_punch.cc DEPENDS solver solver_test_main LABELS integration)
