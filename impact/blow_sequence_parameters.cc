@@ -42,7 +42,14 @@ namespace penetrator::impact
     prm.declare_entry("Sub-blow frame interval",
                       geometry::default_value_text(defaults.sub_blow_frame_interval), Double(),
                       "Simulated time between the frames written during a blow. Unit: s. Range: (0, inf).");
+    prm.declare_entry("Run mode", "blows", dealii::Patterns::Selection("blows|resistance curve"),
+                      "What the finite-element run does: 'blows' strikes the penetrator Impacts/Number of "
+                      "impacts times (depth_vs_impact.csv); 'resistance curve' instead pushes it at "
+                      "Resistance curve/Push speed from its initial embedment and writes the force against "
+                      "depth, nose and shell apart, to fe_resistance.csv beside the closed form's "
+                      "resistance.csv, with the plot fe_resistance.<Output/Plot format>.");
     prm.leave_subsection();
+    ResistanceCurveParameters::declare_parameters(prm);
   }
 
   void BlowSequenceParameters::parse_parameters(dealii::ParameterHandler &prm)
@@ -56,6 +63,7 @@ namespace penetrator::impact
     maximum_blow_duration = prm.get_double("Maximum blow duration");
     frames_per_blow = prm.get_integer("Frames per blow");
     sub_blow_frame_interval = prm.get_double("Sub-blow frame interval");
+    run_mode = prm.get("Run mode") == "resistance curve" ? RunMode::resistance_curve : RunMode::blows;
     prm.leave_subsection();
     check_parameter_range(s + "Rest kinetic energy fraction", rest_kinetic_energy_fraction, "",
                           {0.0, false, 1.0, false});
@@ -63,5 +71,6 @@ namespace penetrator::impact
     check_parameter_range(s + "Rest hold time", rest_hold_time, "s", positive());
     check_parameter_range(s + "Maximum blow duration", maximum_blow_duration, "s", positive());
     check_parameter_range(s + "Sub-blow frame interval", sub_blow_frame_interval, "s", positive());
+    resistance_curve.parse_parameters(prm);
   }
 } // namespace penetrator::impact

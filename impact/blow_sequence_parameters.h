@@ -1,5 +1,7 @@
 #pragma once
 
+#include "impact/resistance_curve_parameters.h"
+
 namespace dealii
 {
   class ParameterHandler;
@@ -27,6 +29,16 @@ namespace penetrator::impact
     /// ParaView frames per blow: 1 writes the state at rest only, n > 1 also n - 1 frames during the blow.
     unsigned int frames_per_blow = 1;
     double sub_blow_frame_interval = 1e-3; ///< s between the frames written during a blow
+
+    /// What the finite-element run does: strike the penetrator, or push it for the resistance curve.
+    enum class RunMode
+    {
+      blows,
+      resistance_curve
+    };
+    RunMode run_mode = RunMode::blows;
+    /// Subsection "Resistance curve", declared and read with this one; used with RunMode::resistance_curve.
+    ResistanceCurveParameters resistance_curve;
 
     static void declare_parameters(dealii::ParameterHandler &prm);
     /** Reads the subsection and checks every entry (std::invalid_argument naming it). */
