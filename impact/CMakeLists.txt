@@ -14,6 +14,9 @@ add_project_library(impact
     finite_element_penetration.cc
     parameter_file.cc
     parameter_range_check.cc
+    resistance_curve_parameters.cc
+    resistance_curve_plot.cc
+    resistance_curve_run.cc
     run_parameters.cc
     sin_cos_power_integral.cc
   DEPENDS

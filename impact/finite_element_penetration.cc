@@ -10,6 +10,7 @@
 #include "solver/plastic_zone.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <deal.II/distributed/tria.h>
 #include <filesystem>
@@ -249,5 +250,69 @@ namespace penetrator::impact
         time_value,
         solver::measure_plastic_zone(*impl->soil, impl->parameters.output.plastic_strain_threshold,
                                      impl->contact->tip_height(), impl->communicator));
+  }
+
+  ResistanceCurve FiniteElementPenetration::push_at_constant_speed(
+      const double push_speed, const double maximum_depth, const double recording_interval,
+      const std::function<void(const ResistanceSample &)> &on_record)
+  {
+    Implementation &m = *impl;
+    const double start_depth = tip_depth();
+    const double start_time = m.soil->time();
+    const double start_plastic = m.soil->energy_balance().plastic_dissipation;
+    m.contact->update_penalty();
+    m.contact->prescribe_axial_velocity(-push_speed);
+    const double start_drive_work = m.contact->energies().drive_work;
+
+    ResistanceCurve curve;
+    unsigned int steps = 0;
+    const auto record = [&] {
+      ResistanceSample sample;
+      sample.depth = tip_depth();
+      const std::array<double, 2> parts = m.contact->axial_contact_force_parts();
+      sample.nose_force = parts[0];
+      sample.shell_force = parts[1];
+      sample.total_force = m.contact->axial_contact_force();
+      const solver::ContactEnergies contact_energies = m.contact->energies();
+      const solver::EnergyBalance soil_energies = m.soil->energy_balance();
+      sample.kinetic_energy = soil_energies.kinetic + contact_energies.body_kinetic;
+      sample.plastic_work = soil_energies.plastic_dissipation - start_plastic;
+      sample.drive_work = contact_energies.drive_work - start_drive_work;
+      sample.steps = steps;
+      sample.time = m.soil->time() - start_time;
+      curve.samples.push_back(sample);
+      if (on_record)
+        on_record(sample);
+    };
+
+    record();
+    // Depths are compared with a margin of round-off: the tip moves by sums of v dt.
+    const double margin = 1e-9 * recording_interval;
+    unsigned int next_row = 1;
+    try
+      {
+        while (tip_depth() < maximum_depth)
+          {
+            m.soil->advance();
+            ++steps;
+            if (tip_depth() - start_depth >= next_row * recording_interval - margin)
+              {
+                record();
+                while (tip_depth() - start_depth >= next_row * recording_interval - margin)
+                  ++next_row;
+              }
+          }
+        std::ostringstream reason;
+        reason << "reached Resistance curve/Maximum depth = " << maximum_depth << " m";
+        curve.stop_reason = reason.str();
+        curve.reached_maximum_depth = true;
+      }
+    catch (const std::runtime_error &error)
+      {
+        std::ostringstream reason;
+        reason << "stopped at a tip depth of " << tip_depth() * 1e3 << " mm: " << error.what();
+        curve.stop_reason = reason.str();
+      }
+    return curve;
   }
 } // namespace penetrator::impact

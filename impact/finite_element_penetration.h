@@ -6,6 +6,8 @@
 #include <functional>
 #include <memory>
 #include <mpi.h>
+#include <string>
+#include <vector>
 
 namespace penetrator::impact
 {
@@ -38,6 +40,34 @@ namespace penetrator::impact
     double simulated_time = 0.0; ///< s
     unsigned int steps = 0;
     double min_scaled_jacobian = 0.0; ///< of the soil mesh at rest
+  };
+
+  /**
+   * One row of the finite-element resistance curve (fe_resistance.csv): the
+   * axial contact force on the pushed penetrator at a tip depth, split by
+   * the part of the surface the soil touches, and the energies since the
+   * push began; SI units, of the whole body of revolution.
+   */
+  struct ResistanceSample
+  {
+    double depth = 0.0;       ///< tip depth below the original surface, m
+    double nose_force = 0.0;  ///< N, positive when the soil resists the penetration
+    double shell_force = 0.0; ///< N (the top face counts for the shell)
+    double total_force = 0.0; ///< N, the force summed by the contact (= nose + shell)
+    double kinetic_energy = 0.0; ///< soil and penetrator now, J
+    double plastic_work = 0.0;   ///< plastic dissipation in the soil since the push began, J
+    double drive_work = 0.0;     ///< work of the drive on the penetrator since the push began, J
+    unsigned int steps = 0;      ///< since the push began
+    double time = 0.0;           ///< simulated time since the push began, s
+  };
+
+  /** What FiniteElementPenetration::push_at_constant_speed() did. */
+  struct ResistanceCurve
+  {
+    std::vector<ResistanceSample> samples;
+    /// Why the push stopped: the maximum depth, or the engine's error (an inverted element).
+    std::string stop_reason;
+    bool reached_maximum_depth = false;
   };
 
   /**
@@ -78,6 +108,22 @@ namespace penetrator::impact
     void write_frame(unsigned int frame, double time_value);
     /** Cells of the soil mesh. */
     unsigned long long n_cells() const;
+
+    /**
+     * The quasi-static resistance curve: from its present position the
+     * penetrator is pushed down at @p push_speed (m/s) whatever the force
+     * (PenetratorContact::prescribe_axial_velocity()), and a record is made
+     * at the start and at the first step at or past each further @p
+     * recording_interval (m) of depth, handed to @p on_record as it is made.
+     * The push stops at the tip depth @p maximum_depth (m) or when an
+     * element would turn inside out (the engine's std::runtime_error, whose
+     * message becomes the stop reason); the records made are returned either
+     * way. Afterwards the penetrator stays driven: strike() and settle() are
+     * not for this object any more. Collective.
+     */
+    ResistanceCurve push_at_constant_speed(double push_speed, double maximum_depth,
+                                           double recording_interval,
+                                           const std::function<void(const ResistanceSample &)> &on_record);
 
   private:
     struct Implementation;

@@ -5,6 +5,7 @@
 #include "impact/closed_form_study.h"
 #include "impact/command_line.h"
 #include "impact/parameter_file.h"
+#include "impact/resistance_curve_run.h"
 #include "impact/run_parameters.h"
 #include "impact/tee_stream.h"
 #include "solver/atomic_file.h"
@@ -91,7 +92,11 @@ namespace
       {
         try
           {
-            impact::run_blow_sequence(parameters, closed_form_study.impact_records(), communicator, log);
+            if (parameters.blow_sequence.run_mode ==
+                impact::BlowSequenceParameters::RunMode::resistance_curve)
+              impact::run_resistance_curve(parameters, communicator, log);
+            else
+              impact::run_blow_sequence(parameters, closed_form_study.impact_records(), communicator, log);
           }
         catch (const std::exception &error)
           {
