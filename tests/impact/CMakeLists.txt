@@ -18,3 +18,11 @@ add_dependencies(blow_sequence_run_test penetrator)
 foreach(test penetrator_executable_test blow_sequence_run_test)
   target_include_directories(${test} PRIVATE ${PROJECT_SOURCE_DIR})
 endforeach()
+
+add_gtest(resistance_curve_run_test SOURCES resistance_curve_run_test.cc DEPENDS GTest::gtest_main
+  LABELS integration TIMEOUT 300)
+target_compile_definitions(resistance_curve_run_test PRIVATE
+  PENETRATOR_EXECUTABLE="$<TARGET_FILE:penetrator>"
+  PENETRATOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(resistance_curve_run_test penetrator)
+target_include_directories(resistance_curve_run_test PRIVATE ${PROJECT_SOURCE_DIR})
