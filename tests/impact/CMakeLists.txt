@@ -20,3 +20,10 @@ foreach(test penetrator_executable_test blow_sequence_run_test)
 endforeach()
 
 add_gtest(impact_outputs_test SOURCES impact_outputs_test.cc DEPENDS impact GTest::gtest_main)
+add_gtest(resistance_curve_run_test SOURCES resistance_curve_run_test.cc DEPENDS GTest::gtest_main
+  LABELS integration TIMEOUT 300)
+target_compile_definitions(resistance_curve_run_test PRIVATE
+  PENETRATOR_EXECUTABLE="$<TARGET_FILE:penetrator>"
+  PENETRATOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(resistance_curve_run_test penetrator)
+target_include_directories(resistance_curve_run_test PRIVATE ${PROJECT_SOURCE_DIR})
