@@ -20,10 +20,8 @@ namespace penetrator::impact
                       "closed-form model only, which takes a second).");
     prm.declare_entry("Settling", defaults.settling == Settling::damped ? "damped" : "full dynamics",
                       dealii::Patterns::Selection("damped|full dynamics"),
-                      "How a blow comes to rest once its penetration is over. The penetration runs from the "
-                      "strike through the rebounds and re-landings that still yield the soil: it ends at the "
-                      "first stop of the penetrator (a velocity reversal from down to up) whose descent did "
-                      "less plastic work than the elastic re-landing fraction of W. 'damped' then switches "
+                      "How a blow comes to rest once its penetration is over (see Penetration phase). "
+                      "'damped' then switches "
                       "on Cundall's local damping on the soil (every free degree of freedom feels "
                       "-f |F| sign(v), F its unbalanced force, f the settling damping factor) and a viscous "
                       "damper on the penetrator while it touches the soil (the settling damping ratio times "
@@ -38,12 +36,25 @@ namespace penetrator::impact
     prm.declare_entry("Settling damping ratio", geometry::default_value_text(defaults.settling_damping_ratio),
                       Double(),
                       "The penetrator's damper in a damped settling over the critical damping of the "
-                      "penetrator on the soil's elastic stiffness. Unit: dimensionless. Range: (0, inf).");
+                      "penetrator on the soil's elastic stiffness. Unit: dimensionless. Range: (0, inf). "
+                      "On the coarse case 0.5 settles fastest (about 2000 steps a blow, against 4000 at "
+                      "1 and 5000 at 2, with depths within 0.1 %); below it the penetrator bounces.");
+    prm.declare_entry("Penetration phase",
+                      defaults.penetration_through_relandings ? "plastic re-landings" : "first stop",
+                      dealii::Patterns::Selection("first stop|plastic re-landings"),
+                      "Where a blow's penetration, in full dynamics, ends and its settling begins. 'first "
+                      "stop': at the penetrator's first stop (its velocity turns from down to up). 'plastic "
+                      "re-landings': the rebounds and re-landings that still yield the soil belong to the "
+                      "penetration, which ends at the first stop whose descent did less plastic work than "
+                      "the elastic re-landing fraction of W. On the coarse case the re-landings add 8 % to "
+                      "a blow's plastic work but change the depth after 5 blows by less than 1 % (README), "
+                      "and cost steps and audit accuracy (the contact's entries and exits).");
     prm.declare_entry("Elastic re-landing fraction",
                       geometry::default_value_text(defaults.elastic_relanding_fraction), Double(),
-                      "A descent of the penetrator (from the strike or a stop to the next stop) that does "
-                      "less plastic work than this fraction of W counts as an elastic re-landing: the "
-                      "penetration is over at its stop. Unit: dimensionless. Range: (0, 1).");
+                      "With Penetration phase = plastic re-landings: a descent of the penetrator (from the "
+                      "strike or a stop to the next stop) that does less plastic work than this fraction of "
+                      "W counts as an elastic re-landing, and the penetration is over at its stop. Unit: "
+                      "dimensionless. Range: (0, 1).");
     prm.declare_entry("Rest velocity", geometry::default_value_text(defaults.rest_velocity), Double(),
                       "A blow is over when the penetrator has moved slower than this while resting on the "
                       "soil (touching it, when it has weight), and the soil's kinetic energy has stayed below "
@@ -87,6 +98,7 @@ namespace penetrator::impact
     settling = prm.get("Settling") == "damped" ? Settling::damped : Settling::full_dynamics;
     settling_damping_factor = prm.get_double("Settling damping factor");
     settling_damping_ratio = prm.get_double("Settling damping ratio");
+    penetration_through_relandings = prm.get("Penetration phase") == "plastic re-landings";
     elastic_relanding_fraction = prm.get_double("Elastic re-landing fraction");
     rest_kinetic_energy_fraction = prm.get_double("Rest kinetic energy fraction");
     rest_velocity = prm.get_double("Rest velocity");

@@ -144,10 +144,10 @@ namespace penetrator::impact
     double quiet_since = -1.0;
     double flight_time = 0.0;
     // The penetrator stops where its velocity turns from down to up. The
-    // penetration is over at the first stop whose descent (since the strike
-    // or the previous stop) did less plastic work than Blow sequence/Elastic
-    // re-landing fraction of W: rebounds and re-landings that still yield
-    // the soil belong to it.
+    // penetration is over at the first stop or, with Blow sequence/
+    // Penetration phase = plastic re-landings, at the first stop whose descent
+    // (since the strike or the previous stop) did less plastic work than
+    // Blow sequence/Elastic re-landing fraction of W.
     bool penetrating = true, moved_down = false;
     double plastic_at_last_stop = soil->energy_balance().plastic_dissipation;
     BlowPhases phases;
@@ -170,7 +170,8 @@ namespace penetrator::impact
                 if (phases.stops == 1)
                   phases.first_stop_depth = -contact->tip_height();
                 const double plastic = soil->energy_balance().plastic_dissipation;
-                if (plastic - plastic_at_last_stop < sequence.elastic_relanding_fraction * reference_energy)
+                if (!sequence.penetration_through_relandings ||
+                    plastic - plastic_at_last_stop < sequence.elastic_relanding_fraction * reference_energy)
                   {
                     penetrating = false;
                     phases.penetration_steps = steps;

@@ -12,11 +12,11 @@
 namespace penetrator::impact
 {
   /**
-   * Where a blow's steps go. The penetration runs from the strike through
-   * the rebounds and re-landings that still yield the soil, to the first
-   * stop (velocity reversal from down to up) whose descent did less plastic
-   * work than Blow sequence/Elastic re-landing fraction of W; the settling
-   * from there to rest, in full dynamics or damped (Blow sequence/Settling).
+   * Where a blow's steps go. The penetration runs from the strike to the
+   * first stop (velocity reversal from down to up) or, with Blow sequence/
+   * Penetration phase = plastic re-landings, through the rebounds and
+   * re-landings that still yield the soil; the settling from there to rest,
+   * in full dynamics or damped (Blow sequence/Settling).
    * Rebound flights of a penetrator clear of a quiet soil are not stepped
    * (flight_time; included in the phases' times).
    */
