@@ -1,8 +1,13 @@
 // The finite-element blow sequence as a user runs it (parameter_files/
 // coarse_five_blows.prm, 5 blows on a coarse mesh):
-// - the per-blow energy audit closes to 2 % of the impact energy (issue 6;
-//   what it leaves out is the bulk viscosity's dissipation and the
-//   time-integration error, both small at this mesh);
+// - the per-blow energy audit, every term booked where it arises, closes to
+//   1e-3 of the impact energy (what remains is the time discretisation of the
+//   contact's entries and exits and of the nodal against the material work;
+//   measured at most 5.3e-4 W);
+// - the far field holds: the bottom of the soil moves by less than a
+//   hundredth of the blow's increment (far-field springs);
+// - the damped settling gives the depth of the full dynamics within 1 % after
+//   5 blows (issue 13's criterion; measured -0.75 %);
 // - 1 and 2 MPI ranks give the same depths to 1e-8 relative (the ranks
 //   differ only in the order of floating-point sums);
 // - the files of the issue with their headers, and comparison.csv is the
@@ -15,6 +20,7 @@
 #include "tests/impact/penetrator_run_support.h"
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <regex>
 #include <vector>
@@ -112,7 +118,15 @@ namespace
             continue;
           }
         // The audit of the issue, per blow.
-        EXPECT_LE(std::abs(row.at("energy_residual_J")), 0.02 * row.at("impact_energy_J")) << "blow " << blow;
+        EXPECT_LE(std::abs(row.at("energy_residual_J")), 1e-3 * row.at("impact_energy_J")) << "blow " << blow;
+        EXPECT_GT(row.at("viscous_work_J"), 0.0);
+        // The damped settling takes out the rebound's energy, a good share of W.
+        EXPECT_GT(row.at("damping_work_J"), 0.05 * row.at("impact_energy_J"));
+        EXPECT_LT(std::abs(row.at("bottom_drift_m")), 0.01 * row.at("increment_m")) << "blow " << blow;
+        // The phases add up to the blow.
+        EXPECT_EQ(row.at("penetration_steps") + row.at("settling_steps"), row.at("steps"));
+        // The soil unloads elastically after the first stop: the penetrator rests above it.
+        EXPECT_GE(row.at("first_stop_depth_m"), row.at("depth_m") - 1e-9) << "blow " << blow;
         // W less the kinetic energy of a penetrator 'at rest' whose velocity
         // the blow replaces: below the rest velocity 0.01 m/s, 1/2 M v^2 <
         // 2.1e-5 J, and the central-difference estimate 1/2 M v (v + dt a)
@@ -147,7 +161,8 @@ namespace
         const auto blow = static_cast<unsigned int>(row.at("blow"));
         EXPECT_DOUBLE_EQ(row.at("fe_depth_m"), one.rows[blow].at("depth_m"));
         EXPECT_DOUBLE_EQ(row.at("closed_form_depth_m"), closed_form.rows[blow].at("depth_m"));
-        EXPECT_NEAR(row.at("ratio"), row.at("fe_depth_m") / row.at("closed_form_depth_m"), 1e-12);
+        // The CSV holds 12 significant digits: a quotient of two such values is good to about 2e-12.
+        EXPECT_NEAR(row.at("ratio"), row.at("fe_depth_m") / row.at("closed_form_depth_m"), 1e-11);
         EXPECT_DOUBLE_EQ(row.at("fe_increment_m"), one.rows[blow].at("increment_m"));
         EXPECT_DOUBLE_EQ(row.at("closed_form_from_fe_start_depth_m"), shifted.rows[blow].at("depth_m"));
         EXPECT_NEAR(row.at("closed_form_increment_from_fe_start_m"),
@@ -180,12 +195,44 @@ namespace
     EXPECT_NE(serial.standard_output.find("left"), std::string::npos);
   }
 
+  // Issue 13's proof that the damped settling does not change the answer:
+  // the same 5 blows in full dynamics (rebounds, re-landings, the waves left
+  // to the absorbing boundaries) reach a depth within 1 % of the damped
+  // settling's (measured: 34.45 mm against 34.19 mm, -0.75 %), in more steps.
+  TEST_F(BlowSequenceRun, DampedSettlingGivesTheDepthOfTheFullDynamics)
+  {
+    const RunResult damped = run_file(read(coarse_file), "damped");
+    ASSERT_EQ(damped.exit_status, 0) << damped.standard_error;
+    const RunResult full = run_file(coarse_with("Blow sequence", "set Settling = full dynamics"), "full");
+    ASSERT_EQ(full.exit_status, 0) << full.standard_error;
+    const Table fast = read_table(scratch / "damped" / "depth_vs_impact.csv");
+    const Table slow = read_table(scratch / "full" / "depth_vs_impact.csv");
+    ASSERT_EQ(fast.rows.size(), 6u);
+    ASSERT_EQ(slow.rows.size(), 6u);
+    const double fast_depth = fast.rows.back().at("depth_m"), full_depth = slow.rows.back().at("depth_m");
+    std::printf("depth after 5 blows: damped settling %.4f mm, full dynamics %.4f mm (%+.2f %%)\n",
+                fast_depth * 1e3, full_depth * 1e3, 100.0 * (fast_depth / full_depth - 1.0));
+    EXPECT_NEAR(fast_depth, full_depth, 0.01 * full_depth);
+    double fast_steps = 0.0, full_steps = 0.0;
+    for (unsigned int blow = 1; blow < 6; ++blow)
+      {
+        fast_steps += fast.rows[blow].at("steps");
+        full_steps += slow.rows[blow].at("steps");
+        EXPECT_EQ(slow.rows[blow].at("damping_work_J"), 0.0);
+        // Every re-landing adds the contact's entry and exit errors: measured up to 2.3e-3 W.
+        EXPECT_LE(std::abs(slow.rows[blow].at("energy_residual_J")), 5e-3) << "blow " << blow;
+      }
+    EXPECT_LT(fast_steps, full_steps);
+  }
+
   TEST_F(BlowSequenceRun, ABlowThatDoesNotComeToRestStopsTheRunAndKeepsTheBlowsDone)
   {
-    // In this case the settling takes 0.16 s and the first blow, rebounds
-    // included, 0.55 s: a limit of 0.3 s lets the one through and stops the other.
-    const RunResult result =
-        run_file(coarse_with("Blow sequence", "  set Maximum blow duration = 0.3"), "restless");
+    // In full dynamics the settling under the weight takes 0.18 s and the
+    // first blow, rebounds included, 0.44 s: a limit of 0.3 s lets the one
+    // through and stops the other.
+    const RunResult result = run_file(
+        coarse_with("Blow sequence", "  set Settling = full dynamics\n  set Maximum blow duration = 0.3"),
+        "restless");
     EXPECT_NE(result.exit_status, 0);
     EXPECT_NE(result.standard_error.find("Blow sequence/Maximum blow duration"), std::string::npos)
         << result.standard_error;
