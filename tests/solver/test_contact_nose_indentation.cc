@@ -7,7 +7,9 @@
 // compliance (the nodes sink into the nose by F / k_n) is not small at 1 mm:
 // measured 38.9 / 30.2 / 25.2 N on the 4 / 2 / 1 mm meshes and 21.6 / 26.7 /
 // 30.2 N at alpha = 0.125 / 0.25 / 0.5 on the 2 mm mesh, which extrapolates
-// (F = F_inf / (1 + c / alpha)) to about 35 N, 13 % above alpha = 0.5.
+// (F = F_inf / (1 + c / alpha)) to about 35 N, 13 % above alpha = 0.5
+// (figures before the guide rod became frictionless). The extrapolated
+// rigid-contact force must lie below Sneddon's flat-punch bound.
 //
 // The body is heavy (100 kg) and driven at 0.05 m/s, so it hardly slows
 // (less than 1e-3 of its speed over the test) and the soil's inertia is
@@ -99,4 +101,28 @@ TEST(ContactNoseIndentation, ForcePenetrationConvergesWithMeshAndPenalty)
   // A softer penalty lets the nodes sink further into the nose: less force at the same depth.
   EXPECT_LT(softest, soft);
   EXPECT_LT(soft, medium);
+
+  // The penalty's compliance in series with the soil's, F = F_inf / (1 + c /
+  // alpha), i.e. 1 / F linear in 1 / alpha: fitted to alpha = 0.25 and 0.5,
+  // it must predict alpha = 0.125 (3 %: the compliance is not exactly in
+  // series where nodes enter contact one by one).
+  const double slope = (1.0 / soft - 1.0 / medium) / (4.0 - 2.0);
+  const double rigid_contact = 1.0 / (1.0 / medium - 2.0 * slope);
+  const double predicted_softest = 1.0 / (1.0 / rigid_contact + 8.0 * slope);
+  // Sneddon's bound: of all rigid indenters of contact radius a pressed a
+  // depth delta into an elastic half-space, the flat punch needs the most
+  // force, 2 E a delta / (1 - nu^2); the hole of the guide rod only softens
+  // the soil. The nose meets the surface at r0 and, 1 mm deeper, at its
+  // radius 1 mm above that height, which bounds a.
+  const geometry::PenetratorShape shape = impact::shape();
+  const double first_touch_height = std::sqrt(2.0 * shape.nose.camber_radius() * impact::guide_rod_radius -
+                                              impact::guide_rod_radius * impact::guide_rod_radius);
+  const double contact_radius = shape.nose.radius_at_height(first_touch_height + depth);
+  const double sneddon_bound = 2.0 * support::youngs_modulus * contact_radius * depth /
+                               (1.0 - support::poissons_ratio * support::poissons_ratio);
+  std::cout << "extrapolated to a rigid contact: " << rigid_contact << " N (predicts " << predicted_softest
+            << " N at alpha = 0.125); Sneddon's flat-punch bound " << sneddon_bound << " N\n";
+  EXPECT_NEAR(predicted_softest, softest, 0.03 * softest);
+  EXPECT_GT(rigid_contact, medium);
+  EXPECT_LT(rigid_contact, sneddon_bound);
 }
