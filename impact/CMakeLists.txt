@@ -10,6 +10,7 @@ add_project_library(impact
     command_line.cc
     cubic_polynomial.cc
     depth_curve_plot.cc
+    gnuplot_plot.cc
     finite_element_outputs.cc
     finite_element_penetration.cc
     parameter_file.cc
