@@ -31,6 +31,8 @@ namespace
 {
   namespace fs = std::filesystem;
   using penetrator::testing::read;
+  using penetrator::testing::read_table;
+  using penetrator::testing::Table;
   using penetrator::testing::RunResult;
   using penetrator::testing::write;
 
@@ -38,40 +40,6 @@ namespace
       std::string(PENETRATOR_SOURCE_DIR) + "/parameter_files/coarse_five_blows.prm";
   const std::string two_ranks = std::string(MPIEXEC_EXECUTABLE) + " -np 2";
 
-  /** A CSV file as its header and its rows of numbers. */
-  struct Table
-  {
-    std::string header;
-    std::vector<std::map<std::string, double>> rows;
-  };
-
-  Table read_table(const fs::path &path)
-  {
-    std::istringstream csv(read(path));
-    Table table;
-    std::getline(csv, table.header);
-    std::vector<std::string> columns;
-    {
-      std::istringstream names(table.header);
-      std::string name;
-      while (std::getline(names, name, ','))
-        columns.push_back(name);
-    }
-    std::string line;
-    while (std::getline(csv, line))
-      {
-        std::istringstream fields(line);
-        std::string field;
-        std::map<std::string, double> row;
-        for (const std::string &column : columns)
-          {
-            std::getline(fields, field, ',');
-            row[column] = std::stod(field);
-          }
-        table.rows.push_back(row);
-      }
-    return table;
-  }
 
   class BlowSequenceRun : public penetrator::testing::PenetratorRun
   {

@@ -7,10 +7,12 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <map>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <vector>
 
 namespace penetrator::testing
 {
@@ -27,6 +29,41 @@ namespace penetrator::testing
   inline void write(const fs::path &path, const std::string &content)
   {
     std::ofstream(path) << content;
+  }
+
+  /** A CSV file as its header and its rows of numbers. */
+  struct Table
+  {
+    std::string header;
+    std::vector<std::map<std::string, double>> rows;
+  };
+
+  inline Table read_table(const fs::path &path)
+  {
+    std::istringstream csv(read(path));
+    Table table;
+    std::getline(csv, table.header);
+    std::vector<std::string> columns;
+    {
+      std::istringstream names(table.header);
+      std::string name;
+      while (std::getline(names, name, ','))
+        columns.push_back(name);
+    }
+    std::string line;
+    while (std::getline(csv, line))
+      {
+        std::istringstream fields(line);
+        std::string field;
+        std::map<std::string, double> row;
+        for (const std::string &column : columns)
+          {
+            std::getline(fields, field, ',');
+            row[column] = std::stod(field);
+          }
+        table.rows.push_back(row);
+      }
+    return table;
   }
 
   struct RunResult

@@ -47,6 +47,8 @@ namespace
 {
   namespace fs = std::filesystem;
   using penetrator::testing::read;
+  using penetrator::testing::read_table;
+  using penetrator::testing::Table;
   using penetrator::testing::RunResult;
   using penetrator::testing::write;
 
@@ -56,39 +58,6 @@ namespace
   constexpr double start_depth = 0.016;
   constexpr double maximum_depth = 0.028;
 
-  struct Table
-  {
-    std::string header;
-    std::vector<std::map<std::string, double>> rows;
-  };
-
-  Table read_table(const fs::path &path)
-  {
-    std::istringstream csv(read(path));
-    Table table;
-    std::getline(csv, table.header);
-    std::vector<std::string> columns;
-    {
-      std::istringstream names(table.header);
-      std::string name;
-      while (std::getline(names, name, ','))
-        columns.push_back(name);
-    }
-    std::string line;
-    while (std::getline(csv, line))
-      {
-        std::istringstream fields(line);
-        std::string field;
-        std::map<std::string, double> row;
-        for (const std::string &column : columns)
-          {
-            std::getline(fields, field, ',');
-            row[column] = std::stod(field);
-          }
-        table.rows.push_back(row);
-      }
-    return table;
-  }
 
   /// Linear interpolation of column @p column of @p table at depth_m = @p depth.
   double interpolate(const Table &table, const std::string &depth_column, const std::string &column,
