@@ -23,15 +23,11 @@
 //   differs is the soil's inertia and the waves of the push (scaling with
 //   v) and the instants at which nodes enter contact (the steps differ).
 //   The mean force over 24-28 mm (9 rows, averaging the node-entry jumps)
-//   must agree within 3 %. IT DOES NOT YET, so that check is a disabled
-//   test (run it with --gtest_also_run_disabled_tests): measured 168.6 N at
-//   0.05 m/s, 158.3 N at 0.025 m/s (-6.1 %), 146.7 N at 0.0125 m/s (-7.3 %):
-//   the force falls by the same share at every halving, so it is not the
-//   inertia (which would vanish as v^2). The likely cause is the one
-//   DESIGN.md warns of: the Lysmer dashpots at the bottom and side carry no
-//   static load, so the container drifts under the push at a rate set by
-//   the force, not by the push speed, and a slower push lets it give way
-//   further. To be fixed in the boundary conditions, not here.
+//   must agree within 3 %. Measured -0.03 % (162.60 N at 0.05 m/s, 162.54 N
+//   at 0.025 m/s). Before the absorbing boundaries had their far-field
+//   springs the force fell by 6 % at every halving: dashpots alone carry no
+//   static load, and a slower push let the container give way further. So
+//   this check also fails when the far field cannot hold a static load.
 // The closed form's resistance at these depths is printed, not checked: on
 // this coarse mesh the continuum's force is 5-6 times the closed form's at
 // 25 mm and 1.3 times at 50 mm (the closed form's stage 1 assumes a bearing
@@ -152,7 +148,7 @@ namespace
   }
 
   // Disabled: the force is not rate-independent yet (see the head of the file).
-  TEST_F(ResistanceCurveRun, DISABLED_HalvingThePushSpeedChangesTheForceByLessThanThreePercent)
+  TEST_F(ResistanceCurveRun, HalvingThePushSpeedChangesTheForceByLessThanThreePercent)
   {
     const RunResult result = run_at(0.05, "default");
     ASSERT_EQ(result.exit_status, 0) << result.standard_error;
@@ -165,7 +161,6 @@ namespace
     std::printf("mean force over 24-28 mm: %.2f N at 0.05 m/s, %.2f N at 0.025 m/s (%.2f %%)\n", force,
                 slow_force, 100.0 * (slow_force / force - 1.0));
     EXPECT_NEAR(slow_force, force, 0.03 * force);
-
   }
 
   TEST_F(ResistanceCurveRun, AMaximumDepthAboveTheStartIsRefused)
