@@ -4,6 +4,7 @@
 #include "impact/depth_curve_plot.h"
 #include "impact/finite_element_outputs.h"
 #include "impact/finite_element_penetration.h"
+#include "materials/mohr_coulomb.h"
 
 #include <chrono>
 #include <cmath>
@@ -57,7 +58,7 @@ namespace penetrator::impact
       const double nu = soil.poissons_ratio;
       if (!(nu > poissons_ratio_warning_threshold))
         return;
-      const double p_wave_modulus = soil.youngs_modulus * (1.0 - nu) / ((1.0 + nu) * (1.0 - 2.0 * nu));
+      const double p_wave_modulus = materials::MohrCoulomb(soil).p_wave_modulus();
       const double p_wave_speed = std::sqrt(p_wave_modulus / parameters.soil.density);
       std::ostringstream line;
       line << "  warning: Soil/Poisson's ratio = " << nu << " is above " << poissons_ratio_warning_threshold
