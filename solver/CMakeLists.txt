@@ -6,10 +6,14 @@ add_project_library(solver
     binary_record.cc
     checkpoint_directory.cc
     explicit_dynamics.cc
+    explicit_dynamics_carried_state.cc
+    explicit_dynamics_checkpoint.cc
+    explicit_dynamics_output.cc
     explicit_dynamics_parameters.cc
     penetrator_contact.cc
     penetrator_surface_output.cc
     plastic_zone.cc
+    state_transfer.cc
   DEPENDS
     geometry
     materials)

@@ -69,6 +69,15 @@ namespace penetrator::solver
      * whatever the sequence of steps.
      */
     double step_change_energy = 0.0;
+    /**
+     * Energy the remeshes' state transfers added (negative: removed): the
+     * change of kinetic plus stored elastic energy between the old mesh and
+     * the new one (ExplicitDynamics::start_from_carried_state). The stored
+     * part is booked as internal work and elastic change as well, so that
+     * both checks below stay closed across a remesh and this term shows what
+     * the transfer did.
+     */
+    double remeshing_energy = 0.0;
 
     /**
      * Internal work the material does not account for: the difference between
@@ -85,7 +94,7 @@ namespace penetrator::solver
     {
       return kinetic + internal_work + absorbed + damping_work + boundary_spring_energy - initial_kinetic -
              gravity_work -
-             held_load_work - support_work - external_work - step_change_energy;
+             held_load_work - support_work - external_work - step_change_energy - remeshing_energy;
     }
   };
 } // namespace penetrator::solver

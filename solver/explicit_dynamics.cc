@@ -1,4 +1,4 @@
-#include "solver/explicit_dynamics.h"
+#include "solver/explicit_dynamics_implementation.h"
 
 #include "solver/order_independent_sum.h"
 
@@ -34,229 +34,6 @@
 
 namespace penetrator::solver
 {
-  namespace
-  {
-    using namespace dealii;
-
-    /**
-     * Q1 shape functions on the unit cell at the 2^dim Gauss points, vertices
-     * in deal.II's lexicographic order (bit d of the vertex index is the
-     * reference coordinate d), so that the step loop needs no FEValues.
-     */
-    template <int dim>
-    struct Q1GaussTables
-    {
-      static constexpr unsigned int n_vertices = 1U << dim;
-      static constexpr unsigned int n_points = 1U << dim;
-
-      double value[n_points][n_vertices];
-      double gradient[n_points][n_vertices][dim];
-      double weight = 1.0 / n_points;
-
-      Q1GaussTables()
-      {
-        const double gauss[2] = {0.5 - 0.5 / std::sqrt(3.0), 0.5 + 0.5 / std::sqrt(3.0)};
-        for (unsigned int q = 0; q < n_points; ++q)
-          for (unsigned int v = 0; v < n_vertices; ++v)
-            {
-              double factor[dim], slope[dim];
-              for (unsigned int d = 0; d < dim; ++d)
-                {
-                  const double xi = gauss[(q >> d) & 1U];
-                  const bool upper = (v >> d) & 1U;
-                  factor[d] = upper ? xi : 1.0 - xi;
-                  slope[d] = upper ? 1.0 : -1.0;
-                }
-              value[q][v] = 1.0;
-              for (unsigned int d = 0; d < dim; ++d)
-                {
-                  value[q][v] *= factor[d];
-                  gradient[q][v][d] = slope[d];
-                  for (unsigned int e = 0; e < dim; ++e)
-                    if (e != d)
-                      gradient[q][v][d] *= factor[e];
-                }
-            }
-      }
-    };
-
-    template <int dim>
-    double invert(const double (&a)[dim][dim], double (&inverse)[dim][dim]);
-
-    template <>
-    double invert<2>(const double (&a)[2][2], double (&inverse)[2][2])
-    {
-      const double det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
-      const double s = 1.0 / det;
-      inverse[0][0] = a[1][1] * s;
-      inverse[0][1] = -a[0][1] * s;
-      inverse[1][0] = -a[1][0] * s;
-      inverse[1][1] = a[0][0] * s;
-      return det;
-    }
-
-    template <>
-    double invert<3>(const double (&a)[3][3], double (&inverse)[3][3])
-    {
-      const double c00 = a[1][1] * a[2][2] - a[1][2] * a[2][1];
-      const double c01 = a[1][2] * a[2][0] - a[1][0] * a[2][2];
-      const double c02 = a[1][0] * a[2][1] - a[1][1] * a[2][0];
-      const double det = a[0][0] * c00 + a[0][1] * c01 + a[0][2] * c02;
-      const double s = 1.0 / det;
-      inverse[0][0] = c00 * s;
-      inverse[1][0] = c01 * s;
-      inverse[2][0] = c02 * s;
-      inverse[0][1] = (a[0][2] * a[2][1] - a[0][1] * a[2][2]) * s;
-      inverse[1][1] = (a[0][0] * a[2][2] - a[0][2] * a[2][0]) * s;
-      inverse[2][1] = (a[0][1] * a[2][0] - a[0][0] * a[2][1]) * s;
-      inverse[0][2] = (a[0][1] * a[1][2] - a[0][2] * a[1][1]) * s;
-      inverse[1][2] = (a[0][2] * a[1][0] - a[0][0] * a[1][2]) * s;
-      inverse[2][2] = (a[0][0] * a[1][1] - a[0][1] * a[1][0]) * s;
-      return det;
-    }
-
-    bool contains(const std::vector<types::boundary_id> &ids, const types::boundary_id id)
-    {
-      return std::find(ids.begin(), ids.end(), id) != ids.end();
-    }
-
-    /// The coordinate axis a face normal points along; throws for oblique roller faces.
-    template <int dim>
-    unsigned int normal_axis(const Tensor<1, dim> &normal, const types::boundary_id id)
-    {
-      for (unsigned int d = 0; d < dim; ++d)
-        if (std::abs(std::abs(normal[d]) - 1.0) < 1e-8)
-          return d;
-      throw std::invalid_argument("Boundary conditions/Roller boundary ids: boundary id " +
-                                  std::to_string(id) +
-                                  " has a face that is not normal to a coordinate axis; rollers need "
-                                  "axis-aligned faces");
-    }
-  } // namespace
-
-  template <int dim>
-  struct ExplicitDynamics<dim>::Implementation
-  {
-    static constexpr unsigned int n_vertices = 1U << dim;
-    static constexpr unsigned int n_points = 1U << dim;
-    static constexpr unsigned int dofs_per_cell = n_vertices * dim;
-    static constexpr bool axisymmetric = (dim == 2);
-    using DistributedVector = LinearAlgebra::distributed::Vector<double>;
-
-    /// A quadrature point on a boundary face, in the reference configuration.
-    struct FacePoint
-    {
-      Point<dim> position;
-      Tensor<1, dim> normal;
-      double area;                                  ///< JxW, times 2 pi r in the axisymmetric case
-      std::array<unsigned int, dofs_per_cell> dofs; ///< local indices, [vertex][component]
-      std::array<double, n_vertices> shape_value;
-    };
-
-    Implementation(const Triangulation<dim, dim> &triangulation, const ExplicitDynamicsParameters &parameters,
-                   const materials::MohrCoulombParameters &soil);
-
-    void check_mesh() const;
-    void setup_cells();
-    void setup_nodes();
-    void setup_boundaries();
-    std::vector<FacePoint> collect_face_points(const std::vector<types::boundary_id> &boundary_ids) const;
-    /// Internal forces at the current configuration; with a nonzero step also the material update.
-    void assemble_internal_forces(double time_step, bool update_material);
-    void assemble_external_forces();
-    void compute_accelerations_and_energies(double time_step, bool accumulate_work);
-    void update_absorbing_velocities(double velocity_step);
-    /// 1/2 sigma : C^{-1} : sigma, J/m^3.
-    double elastic_energy_density(const SymmetricTensor<2, 3> &stress) const
-    {
-      const double mean = trace(stress) / 3.0;
-      const SymmetricTensor<2, 3> shear_part = deviator(stress);
-      return 0.5 * (mean * mean / bulk_modulus + shear_part * shear_part / (2.0 * shear_modulus));
-    }
-
-    const Triangulation<dim, dim> &triangulation;
-    MPI_Comm communicator;
-    ExplicitDynamicsParameters parameters;
-    materials::MohrCoulomb material;
-    double p_wave_modulus;
-    double bulk_modulus;
-    double shear_modulus;
-    Q1GaussTables<dim> tables;
-
-    FESystem<dim> fe;
-    DoFHandler<dim> dof_handler;
-    std::shared_ptr<const Utilities::MPI::Partitioner> partitioner;
-    unsigned int n_owned_dofs = 0;
-
-    DistributedVector reference_position, displacement, velocity, internal_force, external_force;
-    /// Typical nodal force, p-wave modulus times the largest point's area (volume^(2/3)), N.
-    double force_scale = 1.0;
-    /// The internal forces, assembled independently of the partition (OrderIndependentSum).
-    std::unique_ptr<OrderIndependentSum> internal_force_sum;
-
-    std::vector<unsigned int> cell_dofs; ///< [cell][vertex][component] local dof indices
-    std::vector<unsigned int> cell_active_index;
-    std::vector<double> reference_volume; ///< per quadrature point, dV in the reference configuration
-    std::vector<double> current_volume;
-    std::vector<materials::MaterialPointState> states;
-    std::vector<Point<dim>> point_position; ///< current quadrature point positions (after each step)
-
-    /// Per owned dof.
-    std::vector<double> mass, acceleration, gravity_force, support_force, previous_internal_force,
-        previous_external_force;
-    /// Per owned dof: the constant load that holds the initial state in equilibrium (set_geostatic_stress).
-    std::vector<double> held_load;
-    /// Per owned dof: the far-field springs' force -K u now and at the previous step.
-    std::vector<double> spring_force, previous_spring_force;
-    /// Local damping factor and, per owned dof, its force of the last step.
-    double local_damping = 0.0;
-    std::vector<double> previous_damping_force;
-    std::vector<char> constrained;
-
-    /// This rank's material terms of the last assembly with a material update, not yet summed.
-    double local_elastic_energy = 0.0;
-    double local_plastic_work = 0.0;
-    double local_viscous_work = 0.0;
-    /// Per quadrature point: the bulk-viscosity pressure of the last step (Pa, positive in compression).
-    std::vector<double> viscous_pressure;
-    /// Dashpot work of the last velocity update on this rank, not yet summed.
-    double pending_absorbed_energy = 0.0;
-    double pending_step_change_energy = 0.0;
-    std::vector<Tensor<1, dim>> absorbing_velocity;
-
-    /// Per owned node: its dofs (local indices).
-    std::vector<std::array<unsigned int, dim>> node_dofs;
-    /// Owned nodes with dashpots and their damping blocks (N s/m).
-    std::vector<unsigned int> absorbing_nodes;
-    std::vector<Tensor<2, dim>> absorbing_damping;
-    /// Their far-field spring blocks (N/m), zero without Boundary conditions/Far-field stiffness factor.
-    std::vector<Tensor<2, dim>> absorbing_stiffness;
-
-    /// Nodes driven at a prescribed velocity in one component (a rigid punch).
-    struct Drive
-    {
-      std::vector<unsigned int> dofs;
-      std::function<double(double)> velocity;
-      double reaction = 0.0; ///< N, summed over all ranks
-    };
-    std::array<Drive, dim> drives; ///< by component; without dofs a drive is idle
-
-    std::vector<std::pair<std::vector<FacePoint>, TractionFunction>> tractions;
-    NodalForceCallback nodal_force_callback;
-    std::vector<Point<dim>> callback_positions;
-    std::vector<Tensor<1, dim>> callback_velocities, callback_forces;
-
-    double current_time = 0.0;
-    unsigned int steps = 0;
-    double previous_time_step = 0.0;
-    double stable_step = 0.0;
-    EnergyBalance energy;
-
-    std::vector<std::pair<double, std::string>> pvd_records;
-    std::ostringstream energy_table;
-    std::vector<XDMFEntry> xdmf_entries;
-  };
-
   template <int dim>
   ExplicitDynamics<dim>::Implementation::Implementation(const Triangulation<dim, dim> &triangulation,
                                                         const ExplicitDynamicsParameters &parameters,
@@ -396,20 +173,40 @@ namespace penetrator::solver
         communicator);
     force_scale = p_wave_modulus * std::pow(largest_volume, 2.0 / 3.0);
     internal_force_sum = std::make_unique<OrderIndependentSum>(partitioner, force_scale);
+    point_mass.resize(reference_volume.size());
+    for (unsigned int p = 0; p < point_mass.size(); ++p)
+      point_mass[p] = parameters.density * reference_volume[p];
+    reference_position.update_ghost_values();
+    compute_lumped_mass();
+  }
+
+  template <int dim>
+  void ExplicitDynamics<dim>::Implementation::compute_lumped_mass()
+  {
     // Row-sum lumping of the consistent mass: positive on the axis too,
     // where nodal (Lobatto) quadrature would give zero in the axisymmetric case.
-    OrderIndependentSum lumped_mass(partitioner, parameters.density * largest_volume);
+    const double largest_point_mass = Utilities::MPI::max(
+        point_mass.empty() ? 0.0 : *std::max_element(point_mass.begin(), point_mass.end()), communicator);
+    OrderIndependentSum lumped_mass(partitioner, largest_point_mass);
     for (unsigned int c = 0; c < cell_active_index.size(); ++c)
       for (unsigned int q = 0; q < n_points; ++q)
         for (unsigned int v = 0; v < n_vertices; ++v)
           for (unsigned int d = 0; d < dim; ++d)
             lumped_mass.add(cell_dofs[(c * n_vertices + v) * dim + d],
-                            parameters.density * tables.value[q][v] * reference_volume[c * n_points + q]);
+                            tables.value[q][v] * point_mass[c * n_points + q]);
     lumped_mass.compress();
     lumped_mass.throw_if_lost("a lumped mass", communicator);
-    reference_position.update_ghost_values();
     for (unsigned int i = 0; i < n_owned_dofs; ++i)
       mass[i] = lumped_mass.value(i);
+  }
+
+  template <int dim>
+  void ExplicitDynamics<dim>::Implementation::compute_gravity_force()
+  {
+    // Gravity on the row-sum lumped mass is the consistent body force, so a
+    // geostatic stress integrated with the same Gauss rule balances it exactly.
+    for (const auto &dofs : node_dofs)
+      gravity_force[dofs[dim - 1]] = -mass[dofs[dim - 1]] * parameters.gravity;
   }
 
   template <int dim>
@@ -427,10 +224,8 @@ namespace penetrator::solver
           for (unsigned int d = 0; d < dim; ++d)
             dofs[d] = cell_dofs[(c * n_vertices + v) * dim + d];
           node_dofs.push_back(dofs);
-          // Gravity on the row-sum lumped mass is the consistent body force, so a
-          // geostatic stress integrated with the same Gauss rule balances it exactly.
-          gravity_force[dofs[dim - 1]] = -mass[dofs[dim - 1]] * parameters.gravity;
         }
+    compute_gravity_force();
   }
 
   template <int dim>
@@ -593,7 +388,6 @@ namespace penetrator::solver
                                                                        const bool update_material)
   {
     internal_force_sum->zero();
-    const double rho0 = parameters.density;
     const double c_linear = parameters.linear_bulk_viscosity;
     const double c_quadratic = parameters.quadratic_bulk_viscosity;
     const bool mean_dilatation = parameters.mean_dilatation;
@@ -741,7 +535,7 @@ namespace penetrator::solver
             const double mean = trace(stress) / 3.0;
             const double volumetric = mean_dilatation ? mean_volumetric_increment : volumetric_increment[q];
 
-            const double density = rho0 * reference_volume[point] / volume[q];
+            const double density = point_mass[point] / volume[q];
             const double wave_speed = std::sqrt(p_wave_modulus / density);
             double point_viscous_pressure = 0.0, viscous_speed = 0.0;
             if (time_step > 0.0 && volumetric < 0.0)
@@ -1366,469 +1160,6 @@ namespace penetrator::solver
       }
   }
 
-  namespace
-  {
-    /// A cell field of the output: its name with the unit, the unit alone, and its value at a Gauss point.
-    struct CellField
-    {
-      std::string name;
-      std::string unit;
-      std::function<double(const materials::MaterialPointState &)> value;
-    };
-
-    /// The cell means write_output shows, named by the axes: (r, z, theta) in 2D, (x, y, z) in 3D.
-    template <int dim>
-    std::vector<CellField> gauss_point_fields()
-    {
-      const std::vector<std::string> axis_names =
-          dim == 2 ? std::vector<std::string>{"r", "z", "theta"} : std::vector<std::string>{"x", "y", "z"};
-      std::vector<std::pair<unsigned int, unsigned int>> stress_components = {{0, 0}, {1, 1}, {2, 2}, {0, 1}};
-      if (dim == 3)
-        stress_components.insert(stress_components.end(), {{0, 2}, {1, 2}});
-      std::vector<CellField> fields;
-      for (const auto &[i, j] : stress_components)
-        fields.push_back(
-            {"stress_" + axis_names[i] + axis_names[j] + "_Pa", "Pa",
-             [i = i, j = j](const materials::MaterialPointState &state) { return state.stress[i][j]; }});
-      fields.push_back({"mean_stress_Pa", "Pa", [](const materials::MaterialPointState &state) {
-                          return trace(state.stress) / 3.0;
-                        }});
-      fields.push_back({"von_mises_stress_Pa", "Pa", [](const materials::MaterialPointState &state) {
-                          const SymmetricTensor<2, 3> s = deviator(state.stress);
-                          return std::sqrt(1.5 * (s * s));
-                        }});
-      fields.push_back({"equivalent_plastic_strain", "", [](const materials::MaterialPointState &state) {
-                          return state.equivalent_plastic_strain;
-                        }});
-      fields.push_back({"plastic_volumetric_strain", "", [](const materials::MaterialPointState &state) {
-                          return state.plastic_volumetric_strain;
-                        }});
-      fields.push_back({"yielding", "", [](const materials::MaterialPointState &state) {
-                          return state.yielded_in_step ? 1.0 : 0.0;
-                        }});
-      return fields;
-    }
-  } // namespace
-
-  template <int dim>
-  void ExplicitDynamics<dim>::write_output(const std::string &directory, const std::string &basename,
-                                           const unsigned int frame, const double time_value)
-  {
-    Implementation &m = *impl;
-    // Drawn where the soil is now: the patches' vertices come from this mapping.
-    const MappingQEulerian<dim, typename Implementation::DistributedVector> current_configuration(
-        1, m.dof_handler, m.displacement);
-    DataOut<dim> data_out;
-    data_out.attach_dof_handler(m.dof_handler);
-    const std::vector<DataComponentInterpretation::DataComponentInterpretation> vector_field(
-        dim, DataComponentInterpretation::component_is_part_of_vector);
-    data_out.add_data_vector(m.displacement, std::vector<std::string>(dim, "displacement_m"),
-                             DataOut<dim>::type_dof_data, vector_field);
-    data_out.add_data_vector(m.velocity, std::vector<std::string>(dim, "velocity_m_per_s"),
-                             DataOut<dim>::type_dof_data, vector_field);
-    std::map<std::string, std::string> units = {{"displacement_m", "m"}, {"velocity_m_per_s", "m/s"}};
-
-    const std::vector<CellField> fields = gauss_point_fields<dim>();
-    const unsigned int n_cells = m.triangulation.n_active_cells();
-    std::vector<Vector<float>> cell_values(fields.size() + 1, Vector<float>(n_cells));
-    constexpr unsigned int n_points = Implementation::n_points;
-    for (unsigned int c = 0; c < m.cell_active_index.size(); ++c)
-      {
-        const unsigned int index = m.cell_active_index[c];
-        for (unsigned int k = 0; k < fields.size(); ++k)
-          {
-            double sum = 0.0;
-            for (unsigned int q = 0; q < n_points; ++q)
-              sum += fields[k].value(m.states[c * n_points + q]);
-            cell_values[k][index] = sum / n_points;
-          }
-        // Mass is conserved, so the density follows from the volume change of the cell.
-        double current = 0.0, reference = 0.0;
-        for (unsigned int q = 0; q < n_points; ++q)
-          {
-            reference += m.reference_volume[c * n_points + q];
-            current += m.current_volume[c * n_points + q];
-          }
-        cell_values.back()[index] = m.parameters.density * reference / current;
-      }
-    for (unsigned int k = 0; k < fields.size(); ++k)
-      {
-        data_out.add_data_vector(cell_values[k], fields[k].name, DataOut<dim>::type_cell_data);
-        if (!fields[k].unit.empty())
-          units[fields[k].name] = fields[k].unit;
-      }
-    data_out.add_data_vector(cell_values.back(), "density_kg_per_m3", DataOut<dim>::type_cell_data);
-    units["density_kg_per_m3"] = "kg/m**3";
-    data_out.build_patches(current_configuration);
-
-    DataOutBase::VtkFlags flags(m.current_time, frame);
-    flags.physical_units = units;
-    data_out.set_flags(flags);
-    const std::string pvtu =
-        data_out.write_vtu_with_pvtu_record(directory + "/", basename, frame, m.communicator, 4);
-    m.pvd_records.emplace_back(time_value, pvtu);
-    const EnergyBalance &e = m.energy;
-    if (m.pvd_records.size() == 1)
-      m.energy_table
-          << "frame,time_s,kinetic_J,internal_work_J,elastic_energy_change_J,plastic_dissipation_J,"
-             "viscous_dissipation_J,unattributed_internal_work_J,absorbed_J,damping_work_J,"
-             "boundary_spring_energy_J,"
-             "gravity_work_J,held_load_work_J,support_work_J,external_work_J,step_change_energy_J,residual_J\n";
-    m.energy_table << frame << ',' << m.current_time << ',' << e.kinetic << ',' << e.internal_work << ','
-                   << e.elastic_energy_change << ',' << e.plastic_dissipation << ',' << e.viscous_dissipation
-                   << ',' << e.unattributed_internal_work() << ',' << e.absorbed << ',' << e.damping_work
-                   << ',' << e.boundary_spring_energy << ',' << e.gravity_work << ',' << e.held_load_work << ','
-                   << e.support_work << ',' << e.external_work << ',' << e.step_change_energy << ',' << e.residual() << '\n';
-    if (Utilities::MPI::this_mpi_process(m.communicator) == 0)
-      {
-        write_file_atomically(directory + "/" + basename + ".pvd",
-                              [&](std::ostream &out) { DataOutBase::write_pvd_record(out, m.pvd_records); });
-        write_file_atomically(directory + "/" + basename + "_energy.csv",
-                              [&](std::ostream &out) { out << m.energy_table.str(); });
-      }
-
-    // Shared vertices would be merged, and a merged vertex keeps the value of
-    // one of its cells: the cell fields would be smeared onto their neighbours.
-    DataOutBase::DataOutFilter filter(
-        DataOutBase::DataOutFilterFlags(/*filter_duplicate_vertices=*/false, /*xdmf_hdf5_output=*/true));
-    data_out.write_filtered_data(filter);
-    const std::string h5 = basename + "_" + Utilities::int_to_string(frame, 4) + ".h5";
-    data_out.write_hdf5_parallel(filter, directory + "/" + h5, m.communicator);
-    m.xdmf_entries.push_back(data_out.create_xdmf_entry(filter, h5, time_value, m.communicator));
-    data_out.write_xdmf_file(m.xdmf_entries, directory + "/" + basename + ".xdmf", m.communicator);
-  }
-
   template class ExplicitDynamics<2>;
   template class ExplicitDynamics<3>;
-} // namespace penetrator::solver
-
-namespace penetrator::solver
-{
-  namespace
-  {
-    using namespace dealii;
-
-    const std::string engine_state_kind = "penetrator explicit engine state";
-    constexpr std::uint32_t engine_state_version = 2;
-
-    // save_state() writes these structs field by field: a field added to them must be saved there too.
-    static_assert(sizeof(materials::MaterialPointState) == 9 * sizeof(double),
-                  "MaterialPointState changed: update ExplicitDynamics::save_state() and load_state()");
-    static_assert(sizeof(EnergyBalance) == 14 * sizeof(double),
-                  "EnergyBalance changed: update ExplicitDynamics::save_state() and load_state()");
-
-    /// What state_signature() encodes, in this order.
-    struct StateSignature
-    {
-      std::uint32_t dim, n_ranks, rank;
-      std::uint64_t n_dofs, n_owned_dofs, n_quadrature_points;
-      std::uint64_t mesh, parameters, constraints;
-      std::uint64_t n_tractions, has_nodal_force_callback, n_driven_dofs;
-
-      void write(BinaryWriter &out) const
-      {
-        for (const std::uint32_t v : {dim, n_ranks, rank})
-          out.value(v);
-        for (const std::uint64_t v : {n_dofs, n_owned_dofs, n_quadrature_points, mesh, parameters,
-                                      constraints, n_tractions, has_nodal_force_callback, n_driven_dofs})
-          out.value(v);
-      }
-
-      static StateSignature read(const std::string &bytes)
-      {
-        BinaryReader in(bytes, "the engine state's signature");
-        StateSignature s;
-        for (std::uint32_t *v : {&s.dim, &s.n_ranks, &s.rank})
-          *v = in.value<std::uint32_t>();
-        for (std::uint64_t *v :
-             {&s.n_dofs, &s.n_owned_dofs, &s.n_quadrature_points, &s.mesh, &s.parameters, &s.constraints,
-              &s.n_tractions, &s.has_nodal_force_callback, &s.n_driven_dofs})
-          *v = in.value<std::uint64_t>();
-        return s;
-      }
-    };
-
-    /// Why a state with signature `stored` cannot be loaded into an engine with signature `own`.
-    std::string signature_mismatch(const std::string &stored_bytes, const std::string &own_bytes)
-    {
-      const StateSignature stored = StateSignature::read(stored_bytes), own = StateSignature::read(own_bytes);
-      const auto count = [](const std::uint64_t n) { return std::to_string(n); };
-      if (stored.dim != own.dim)
-        return "it was written by a " + count(stored.dim) + "D engine, this one is " + count(own.dim) + "D";
-      if (stored.n_ranks != own.n_ranks || stored.rank != own.rank)
-        return "it was written by rank " + count(stored.rank) + " of " + count(stored.n_ranks) +
-               " MPI ranks, this is rank " + count(own.rank) + " of " + count(own.n_ranks) +
-               "; resume on the same number of ranks";
-      if (stored.n_dofs != own.n_dofs || stored.n_owned_dofs != own.n_owned_dofs ||
-          stored.n_quadrature_points != own.n_quadrature_points)
-        return "it was written for a mesh with " + count(stored.n_dofs) + " degrees of freedom (" +
-               count(stored.n_owned_dofs) + " owned, " + count(stored.n_quadrature_points) +
-               " quadrature points on this rank), this mesh has " + count(own.n_dofs) + " (" +
-               count(own.n_owned_dofs) + " owned, " + count(own.n_quadrature_points) + " quadrature points)";
-      if (stored.mesh != own.mesh)
-        return "it was written for another mesh or partition of the same size (the node positions or "
-               "numbering differ)";
-      if (stored.parameters != own.parameters)
-        return "it was written with other engine or soil parameters (density, gravity, time stepping, "
-               "bulk viscosity, elasticity, strength or absorbing boundaries differ)";
-      if (stored.n_tractions != own.n_tractions ||
-          stored.has_nodal_force_callback != own.has_nodal_force_callback ||
-          stored.n_driven_dofs != own.n_driven_dofs)
-        return "it was written with " + count(stored.n_tractions) + " boundary tractions, " +
-               (stored.has_nodal_force_callback ? "a" : "no") + " nodal-force callback and " +
-               count(stored.n_driven_dofs) + " driven dofs on this rank; this engine has " +
-               count(own.n_tractions) + ", " + (own.has_nodal_force_callback ? "a" : "no") + " and " +
-               count(own.n_driven_dofs) + ": install them before load_state()";
-      if (stored.constraints != own.constraints)
-        return "it was written with other constrained dofs (fixed, roller or driven boundaries differ)";
-      return std::string();
-    }
-
-    /// Throws on every rank the message of the first rank that failed, if any did.
-    void throw_if_any_rank_failed(const std::string &failure, const MPI_Comm communicator)
-    {
-      const std::vector<std::string> failures = Utilities::MPI::all_gather(communicator, failure);
-      for (unsigned int rank = 0; rank < failures.size(); ++rank)
-        if (!failures[rank].empty())
-          throw std::invalid_argument("cannot load the engine state of rank " + std::to_string(rank) + ": " +
-                                      failures[rank]);
-    }
-
-    template <int dim, typename Vectors>
-    std::vector<double> flatten(const Vectors &values)
-    {
-      std::vector<double> flat;
-      flat.reserve(values.size() * dim);
-      for (const auto &value : values)
-        for (unsigned int d = 0; d < dim; ++d)
-          flat.push_back(value[d]);
-      return flat;
-    }
-
-    template <int dim, typename Vectors>
-    void read_flattened(BinaryReader &in, Vectors &values)
-    {
-      std::vector<double> flat(values.size() * dim);
-      in.array(flat.data(), flat.size());
-      for (unsigned int i = 0; i < values.size(); ++i)
-        for (unsigned int d = 0; d < dim; ++d)
-          values[i][d] = flat[i * dim + d];
-    }
-  } // namespace
-
-  template <int dim>
-  std::string ExplicitDynamics<dim>::state_signature() const
-  {
-    const Implementation &m = *impl;
-    StateSignature signature;
-    signature.dim = dim;
-    signature.n_ranks = Utilities::MPI::n_mpi_processes(m.communicator);
-    signature.rank = Utilities::MPI::this_mpi_process(m.communicator);
-    signature.n_dofs = m.dof_handler.n_dofs();
-    signature.n_owned_dofs = m.n_owned_dofs;
-    signature.n_quadrature_points = m.states.size();
-
-    Fingerprint mesh;
-    for (unsigned int i = 0; i < m.n_owned_dofs; ++i)
-      {
-        mesh.add<std::uint64_t>(m.partitioner->local_to_global(i));
-        mesh.add(m.reference_position.local_element(i));
-      }
-    mesh.add(m.cell_dofs);
-    mesh.add(m.reference_volume);
-    signature.mesh = mesh.value();
-
-    Fingerprint parameters;
-    for (const double value : {m.parameters.density, m.parameters.gravity, m.parameters.cfl_safety_factor,
-                               m.parameters.linear_bulk_viscosity, m.parameters.quadratic_bulk_viscosity})
-      parameters.add(value);
-    const materials::MohrCoulombParameters &soil = m.material.parameters();
-    for (const double value : {soil.youngs_modulus, soil.poissons_ratio, soil.cohesion, soil.friction_angle,
-                               soil.dilatancy_angle, soil.tension_cutoff})
-      parameters.add(value);
-    parameters.add(m.parameters.mean_dilatation ? 1.0 : 0.0);
-    parameters.add(m.mass);
-    parameters.add(m.absorbing_nodes);
-    for (const auto *blocks : {&m.absorbing_damping, &m.absorbing_stiffness})
-      for (const Tensor<2, dim> &block : *blocks)
-        for (unsigned int i = 0; i < dim; ++i)
-          for (unsigned int j = 0; j < dim; ++j)
-            parameters.add(block[i][j]);
-    signature.parameters = parameters.value();
-
-    Fingerprint constraints;
-    constraints.add(m.constrained);
-    std::size_t n_driven_dofs = 0;
-    for (const auto &drive : m.drives)
-      {
-        constraints.add(drive.dofs);
-        n_driven_dofs += drive.dofs.size();
-      }
-    signature.constraints = constraints.value();
-    signature.n_tractions = m.tractions.size();
-    signature.has_nodal_force_callback = static_cast<bool>(m.nodal_force_callback);
-    signature.n_driven_dofs = n_driven_dofs;
-
-    BinaryWriter out;
-    signature.write(out);
-    return out.bytes();
-  }
-
-  template <int dim>
-  void ExplicitDynamics<dim>::save_state(std::ostream &stream) const
-  {
-    const Implementation &m = *impl;
-    BinaryWriter out;
-    out.string(state_signature());
-
-    for (const double value : {m.current_time, m.previous_time_step, m.stable_step, m.local_elastic_energy,
-                               m.local_plastic_work, m.local_viscous_work, m.pending_absorbed_energy,
-                               m.pending_step_change_energy, m.local_damping})
-      out.value(value);
-    for (const auto &drive : m.drives)
-      out.value(drive.reaction);
-    out.value<std::uint32_t>(m.steps);
-    const EnergyBalance &e = m.energy;
-    for (const double value :
-         {e.kinetic, e.initial_kinetic, e.internal_work, e.elastic_energy_change, e.plastic_dissipation,
-          e.viscous_dissipation, e.absorbed, e.damping_work, e.boundary_spring_energy, e.gravity_work,
-          e.held_load_work, e.support_work, e.external_work, e.step_change_energy})
-      out.value(value);
-
-    for (const auto *vector : {&m.displacement, &m.velocity, &m.internal_force, &m.external_force})
-      out.array(vector->begin(), m.n_owned_dofs);
-    for (const std::vector<double> *vector :
-         {&m.acceleration, &m.support_force, &m.previous_internal_force, &m.previous_external_force,
-          &m.held_load, &m.spring_force, &m.previous_spring_force, &m.previous_damping_force,
-          &m.viscous_pressure})
-      out.array(vector->data(), vector->size());
-
-    std::vector<double> stresses, plastic_strains;
-    std::vector<std::uint8_t> yielded;
-    for (const materials::MaterialPointState &state : m.states)
-      {
-        for (unsigned int i = 0; i < 3; ++i)
-          for (unsigned int j = i; j < 3; ++j)
-            stresses.push_back(state.stress[i][j]);
-        plastic_strains.push_back(state.equivalent_plastic_strain);
-        plastic_strains.push_back(state.plastic_volumetric_strain);
-        yielded.push_back(state.yielded_in_step);
-      }
-    out.array(stresses.data(), stresses.size());
-    out.array(plastic_strains.data(), plastic_strains.size());
-    out.array(yielded.data(), yielded.size());
-    const std::vector<double> positions = flatten<dim>(m.point_position);
-    out.array(positions.data(), positions.size());
-    out.array(m.current_volume.data(), m.current_volume.size());
-
-    // The output series, so that a resumed run's .pvd, .xdmf and energy table list every frame.
-    out.value<std::uint64_t>(m.pvd_records.size());
-    for (const auto &[time, file] : m.pvd_records)
-      {
-        out.value(time);
-        out.string(file);
-      }
-    out.string(m.energy_table.str());
-    const std::vector<char> xdmf = Utilities::pack(m.xdmf_entries, false);
-    out.string(std::string(xdmf.begin(), xdmf.end()));
-
-    write_record(stream, engine_state_kind, engine_state_version, out.bytes());
-  }
-
-  template <int dim>
-  void ExplicitDynamics<dim>::load_state(std::istream &stream)
-  {
-    Implementation &m = *impl;
-    // Everything that can refuse the stream is checked before the state is touched.
-    std::string payload, failure;
-    try
-      {
-        payload = read_record(stream, engine_state_kind, engine_state_version);
-        BinaryReader signature_reader(payload, "the " + engine_state_kind);
-        failure = signature_mismatch(signature_reader.string(), state_signature());
-      }
-    catch (const std::exception &error)
-      {
-        failure = error.what();
-      }
-    throw_if_any_rank_failed(failure, m.communicator);
-
-    // Only a program error (a writer and reader of the same version that disagree) can fail here.
-    try
-      {
-        BinaryReader in(payload, "the " + engine_state_kind);
-        in.string();
-        for (double *value : {&m.current_time, &m.previous_time_step, &m.stable_step, &m.local_elastic_energy,
-                              &m.local_plastic_work, &m.local_viscous_work, &m.pending_absorbed_energy,
-                              &m.pending_step_change_energy, &m.local_damping})
-          *value = in.value<double>();
-        for (auto &drive : m.drives)
-          drive.reaction = in.value<double>();
-        m.steps = in.value<std::uint32_t>();
-        EnergyBalance &e = m.energy;
-        for (double *value :
-             {&e.kinetic, &e.initial_kinetic, &e.internal_work, &e.elastic_energy_change,
-              &e.plastic_dissipation, &e.viscous_dissipation, &e.absorbed, &e.damping_work,
-              &e.boundary_spring_energy,
-              &e.gravity_work, &e.held_load_work, &e.support_work, &e.external_work, &e.step_change_energy})
-          *value = in.value<double>();
-
-        for (auto *vector : {&m.displacement, &m.velocity, &m.internal_force, &m.external_force})
-          in.array(vector->begin(), m.n_owned_dofs);
-        for (std::vector<double> *vector :
-             {&m.acceleration, &m.support_force, &m.previous_internal_force, &m.previous_external_force,
-              &m.held_load, &m.spring_force, &m.previous_spring_force, &m.previous_damping_force,
-              &m.viscous_pressure})
-          in.array(vector->data(), vector->size());
-
-        const std::size_t n_points = m.states.size();
-        std::vector<double> stresses(6 * n_points), plastic_strains(2 * n_points);
-        std::vector<std::uint8_t> yielded(n_points);
-        in.array(stresses.data(), stresses.size());
-        in.array(plastic_strains.data(), plastic_strains.size());
-        in.array(yielded.data(), yielded.size());
-        for (std::size_t p = 0; p < n_points; ++p)
-          {
-            materials::MaterialPointState &state = m.states[p];
-            const double *stress = &stresses[6 * p];
-            for (unsigned int i = 0; i < 3; ++i)
-              for (unsigned int j = i; j < 3; ++j)
-                state.stress[i][j] = *stress++;
-            state.equivalent_plastic_strain = plastic_strains[2 * p];
-            state.plastic_volumetric_strain = plastic_strains[2 * p + 1];
-            state.yielded_in_step = yielded[p] != 0;
-          }
-        read_flattened<dim>(in, m.point_position);
-        in.array(m.current_volume.data(), m.current_volume.size());
-
-        m.pvd_records.resize(in.value<std::uint64_t>());
-        for (auto &[time, file] : m.pvd_records)
-          {
-            time = in.value<double>();
-            file = in.string();
-          }
-        m.energy_table.str(std::string());
-        m.energy_table << in.string();
-        const std::string xdmf = in.string();
-        m.xdmf_entries =
-            Utilities::unpack<std::vector<XDMFEntry>>(std::vector<char>(xdmf.begin(), xdmf.end()), false);
-        if (!in.at_end())
-          throw std::invalid_argument("the " + engine_state_kind + " holds more data than this engine reads");
-        failure.clear();
-      }
-    catch (const std::exception &error)
-      {
-        failure = error.what();
-      }
-    throw_if_any_rank_failed(failure, m.communicator);
-    m.displacement.update_ghost_values();
-    m.velocity.update_ghost_values();
-  }
-
-  template void ExplicitDynamics<2>::save_state(std::ostream &) const;
-  template void ExplicitDynamics<3>::save_state(std::ostream &) const;
-  template void ExplicitDynamics<2>::load_state(std::istream &);
-  template void ExplicitDynamics<3>::load_state(std::istream &);
-  template std::string ExplicitDynamics<2>::state_signature() const;
-  template std::string ExplicitDynamics<3>::state_signature() const;
 } // namespace penetrator::solver

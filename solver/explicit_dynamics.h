@@ -203,6 +203,59 @@ namespace penetrator::solver
     void write_output(const std::string &directory, const std::string &basename, unsigned int frame,
                       double time_value);
 
+    /**
+     * What a remesh reads from the old mesh, cell by cell (locally owned
+     * cells, in the order of for_each_cell): the 2^dim vertices' current
+     * positions and latest half-step velocities, and of the 2^dim Gauss
+     * points the current positions, material states, current volumes dV (m^3,
+     * axisymmetric: 2 pi r dA) and masses (kg, constant: density times the
+     * reference dV).
+     */
+    struct CellState
+    {
+      dealii::ArrayView<const dealii::Point<dim>> vertices;
+      dealii::ArrayView<const dealii::Tensor<1, dim>> vertex_velocities;
+      dealii::ArrayView<const dealii::Point<dim>> point_positions;
+      dealii::ArrayView<const materials::MaterialPointState> states;
+      dealii::ArrayView<const double> volumes;
+      dealii::ArrayView<const double> masses;
+    };
+    void for_each_cell_state(const std::function<void(const CellState &)> &visit) const;
+
+    /// Elastic energy stored in the soil, sum of 1/2 sigma : C^{-1} : sigma dV over the points (J). Collective.
+    double stored_elastic_energy() const;
+    /// Mass of the soil (kg; axisymmetric: of the whole body of revolution). Collective.
+    double total_mass() const;
+
+    /**
+     * The state a remesh carries from the old mesh to this engine's new one,
+     * in this engine's own order (for_each_cell_state at the start: cell c,
+     * point q at c 2^dim + q, vertex v at c 2^dim + v).
+     */
+    struct CarriedState
+    {
+      std::vector<materials::MaterialPointState> states;
+      /// Density at each point (kg/m^3), which with the point's dV gives its mass.
+      std::vector<double> densities;
+      /// Velocity of each cell's vertices (m/s); a node shared by cells takes its first cell's value.
+      std::vector<dealii::Tensor<1, dim>> vertex_velocities;
+    };
+    /**
+     * Starts this engine, built on a new mesh of `previous`'s current
+     * configuration, from the state carried over (StateTransfer), in place of
+     * set_geostatic_stress() and set_velocity(). It continues the previous
+     * engine's time, energies and output series (the same .pvd, .xdmf and
+     * energy table). The far soil beyond the dashpot boundaries carries the
+     * carried stress: their support forces balance it as it stands, as they
+     * balanced the geostatic stress at the first start, and the far-field
+     * springs start from the new mesh. No nodal load is held (the carried
+     * stress is not in exact discrete equilibrium: a damped re-equilibration
+     * takes it there). The transfer's change of kinetic plus stored elastic
+     * energy is booked as EnergyBalance::remeshing_energy. Collective; throws
+     * std::invalid_argument if the carried arrays do not match this mesh.
+     */
+    void start_from_carried_state(const ExplicitDynamics &previous, const CarriedState &carried);
+
   private:
     struct Implementation;
     std::unique_ptr<Implementation> impl;

@@ -35,11 +35,13 @@ namespace penetrator::solver
     double gravity = 0.0;
     /// What the blows gave the penetrator (ContactEnergies::body_kinetic_input).
     double input = 0.0;
+    /// What the remeshes' state transfers added to the soil (EnergyBalance::remeshing_energy).
+    double remeshing = 0.0;
 
-    /// input + gravity - (kinetic + stored + plastic + viscous + friction + absorbed + damping).
+    /// input + remeshing + gravity - (kinetic + stored + plastic + viscous + friction + absorbed + damping).
     double residual() const
     {
-      return input + gravity - (kinetic + stored + plastic + viscous + friction + absorbed + damping);
+      return input + remeshing + gravity - (kinetic + stored + plastic + viscous + friction + absorbed + damping);
     }
   };
 
@@ -58,6 +60,7 @@ namespace penetrator::solver
     e.damping = soil.damping_work + contact.body_damping_work;
     e.gravity = soil.gravity_work + soil.held_load_work + soil.support_work + contact.body_gravity_work;
     e.input = contact.body_kinetic_input;
+    e.remeshing = soil.remeshing_energy;
     return e;
   }
 } // namespace penetrator::solver

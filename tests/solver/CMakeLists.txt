@@ -46,3 +46,5 @@ add_gtest(test_current_mesh_quality SOURCES test_current_mesh_quality.cc DEPENDS
   MPI_RANKS 2 TIMEOUT 60)
 add_gtest(test_far_field_springs SOURCES test_far_field_springs.cc DEPENDS solver solver_test_main LABELS unit)
 add_gtest(test_local_damping SOURCES test_local_damping.cc DEPENDS solver solver_test_main LABELS unit)
+add_gtest(test_state_transfer_projection SOURCES test_state_transfer_projection.cc DEPENDS solver solver_test_main
+  LABELS unit MPI_RANKS 2 TIMEOUT 120)

@@ -104,7 +104,7 @@ namespace penetrator::solver::testing::checkpoint
     for (const double value :
          {e.kinetic, e.initial_kinetic, e.internal_work, e.elastic_energy_change, e.plastic_dissipation,
           e.viscous_dissipation, e.absorbed, e.damping_work, e.boundary_spring_energy, e.gravity_work, e.held_load_work,
-          e.support_work, e.external_work, e.step_change_energy})
+          e.support_work, e.external_work, e.step_change_energy, e.remeshing_energy})
       values.push_back(value);
     const unsigned int n_nodes =
         dim == 2 ? (cells + 1) * (cells + 1) : (cells + 1) * (cells + 1) * (cells + 1);

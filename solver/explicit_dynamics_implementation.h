@@ -1,0 +1,261 @@
+#pragma once
+
+// The engine's state and its private steps, shared by the files that
+// implement ExplicitDynamics by concern (the time step, output, checkpoints,
+// the start from a remeshed state). Not part of the solver's interface:
+// include it only from those files.
+
+#include "solver/explicit_dynamics.h"
+#include "solver/order_independent_sum.h"
+
+#include "materials/mohr_coulomb.h"
+
+#include <array>
+#include <cmath>
+#include <deal.II/base/data_out_base.h>
+#include <deal.II/base/partitioner.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/lac/la_parallel_vector.h>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace penetrator::solver
+{
+  namespace explicit_dynamics_detail
+  {
+    using namespace dealii;
+
+    /**
+     * Q1 shape functions on the unit cell at the 2^dim Gauss points, vertices
+     * in deal.II's lexicographic order (bit d of the vertex index is the
+     * reference coordinate d), so that the step loop needs no FEValues.
+     */
+    template <int dim>
+    struct Q1GaussTables
+    {
+      static constexpr unsigned int n_vertices = 1U << dim;
+      static constexpr unsigned int n_points = 1U << dim;
+
+      double value[n_points][n_vertices];
+      double gradient[n_points][n_vertices][dim];
+      double weight = 1.0 / n_points;
+
+      Q1GaussTables()
+      {
+        const double gauss[2] = {0.5 - 0.5 / std::sqrt(3.0), 0.5 + 0.5 / std::sqrt(3.0)};
+        for (unsigned int q = 0; q < n_points; ++q)
+          for (unsigned int v = 0; v < n_vertices; ++v)
+            {
+              double factor[dim], slope[dim];
+              for (unsigned int d = 0; d < dim; ++d)
+                {
+                  const double xi = gauss[(q >> d) & 1U];
+                  const bool upper = (v >> d) & 1U;
+                  factor[d] = upper ? xi : 1.0 - xi;
+                  slope[d] = upper ? 1.0 : -1.0;
+                }
+              value[q][v] = 1.0;
+              for (unsigned int d = 0; d < dim; ++d)
+                {
+                  value[q][v] *= factor[d];
+                  gradient[q][v][d] = slope[d];
+                  for (unsigned int e = 0; e < dim; ++e)
+                    if (e != d)
+                      gradient[q][v][d] *= factor[e];
+                }
+            }
+      }
+    };
+
+    template <int dim>
+    double invert(const double (&a)[dim][dim], double (&inverse)[dim][dim]);
+
+    template <>
+    inline double invert<2>(const double (&a)[2][2], double (&inverse)[2][2])
+    {
+      const double det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
+      const double s = 1.0 / det;
+      inverse[0][0] = a[1][1] * s;
+      inverse[0][1] = -a[0][1] * s;
+      inverse[1][0] = -a[1][0] * s;
+      inverse[1][1] = a[0][0] * s;
+      return det;
+    }
+
+    template <>
+    inline double invert<3>(const double (&a)[3][3], double (&inverse)[3][3])
+    {
+      const double c00 = a[1][1] * a[2][2] - a[1][2] * a[2][1];
+      const double c01 = a[1][2] * a[2][0] - a[1][0] * a[2][2];
+      const double c02 = a[1][0] * a[2][1] - a[1][1] * a[2][0];
+      const double det = a[0][0] * c00 + a[0][1] * c01 + a[0][2] * c02;
+      const double s = 1.0 / det;
+      inverse[0][0] = c00 * s;
+      inverse[1][0] = c01 * s;
+      inverse[2][0] = c02 * s;
+      inverse[0][1] = (a[0][2] * a[2][1] - a[0][1] * a[2][2]) * s;
+      inverse[1][1] = (a[0][0] * a[2][2] - a[0][2] * a[2][0]) * s;
+      inverse[2][1] = (a[0][1] * a[2][0] - a[0][0] * a[2][1]) * s;
+      inverse[0][2] = (a[0][1] * a[1][2] - a[0][2] * a[1][1]) * s;
+      inverse[1][2] = (a[0][2] * a[1][0] - a[0][0] * a[1][2]) * s;
+      inverse[2][2] = (a[0][0] * a[1][1] - a[0][1] * a[1][0]) * s;
+      return det;
+    }
+
+    inline bool contains(const std::vector<types::boundary_id> &ids, const types::boundary_id id)
+    {
+      return std::find(ids.begin(), ids.end(), id) != ids.end();
+    }
+
+    /// The coordinate axis a face normal points along; throws for oblique roller faces.
+    template <int dim>
+    unsigned int normal_axis(const Tensor<1, dim> &normal, const types::boundary_id id)
+    {
+      for (unsigned int d = 0; d < dim; ++d)
+        if (std::abs(std::abs(normal[d]) - 1.0) < 1e-8)
+          return d;
+      throw std::invalid_argument("Boundary conditions/Roller boundary ids: boundary id " +
+                                  std::to_string(id) +
+                                  " has a face that is not normal to a coordinate axis; rollers need "
+                                  "axis-aligned faces");
+    }
+  } // namespace explicit_dynamics_detail
+
+  // This header is included only by the files that implement the engine, all
+  // written against deal.II's names.
+  using namespace dealii;
+  using namespace explicit_dynamics_detail;
+
+  template <int dim>
+  struct ExplicitDynamics<dim>::Implementation
+  {
+    static constexpr unsigned int n_vertices = 1U << dim;
+    static constexpr unsigned int n_points = 1U << dim;
+    static constexpr unsigned int dofs_per_cell = n_vertices * dim;
+    static constexpr bool axisymmetric = (dim == 2);
+    using DistributedVector = LinearAlgebra::distributed::Vector<double>;
+
+    /// A quadrature point on a boundary face, in the reference configuration.
+    struct FacePoint
+    {
+      Point<dim> position;
+      Tensor<1, dim> normal;
+      double area;                                  ///< JxW, times 2 pi r in the axisymmetric case
+      std::array<unsigned int, dofs_per_cell> dofs; ///< local indices, [vertex][component]
+      std::array<double, n_vertices> shape_value;
+    };
+
+    Implementation(const Triangulation<dim, dim> &triangulation, const ExplicitDynamicsParameters &parameters,
+                   const materials::MohrCoulombParameters &soil);
+
+    void check_mesh() const;
+    void setup_cells();
+    void setup_nodes();
+    /// Row-sum lumped nodal masses from the points' masses.
+    void compute_lumped_mass();
+    /// Nodal weights from the lumped masses.
+    void compute_gravity_force();
+    void setup_boundaries();
+    std::vector<FacePoint> collect_face_points(const std::vector<types::boundary_id> &boundary_ids) const;
+    /// Internal forces at the current configuration; with a nonzero step also the material update.
+    void assemble_internal_forces(double time_step, bool update_material);
+    void assemble_external_forces();
+    void compute_accelerations_and_energies(double time_step, bool accumulate_work);
+    void update_absorbing_velocities(double velocity_step);
+    /// 1/2 sigma : C^{-1} : sigma, J/m^3.
+    double elastic_energy_density(const SymmetricTensor<2, 3> &stress) const
+    {
+      const double mean = trace(stress) / 3.0;
+      const SymmetricTensor<2, 3> shear_part = deviator(stress);
+      return 0.5 * (mean * mean / bulk_modulus + shear_part * shear_part / (2.0 * shear_modulus));
+    }
+
+    const Triangulation<dim, dim> &triangulation;
+    MPI_Comm communicator;
+    ExplicitDynamicsParameters parameters;
+    materials::MohrCoulomb material;
+    double p_wave_modulus;
+    double bulk_modulus;
+    double shear_modulus;
+    explicit_dynamics_detail::Q1GaussTables<dim> tables;
+
+    FESystem<dim> fe;
+    DoFHandler<dim> dof_handler;
+    std::shared_ptr<const Utilities::MPI::Partitioner> partitioner;
+    unsigned int n_owned_dofs = 0;
+
+    DistributedVector reference_position, displacement, velocity, internal_force, external_force;
+    /// Typical nodal force, p-wave modulus times the largest point's area (volume^(2/3)), N.
+    double force_scale = 1.0;
+    /// The internal forces, assembled independently of the partition (OrderIndependentSum).
+    std::unique_ptr<OrderIndependentSum> internal_force_sum;
+
+    std::vector<unsigned int> cell_dofs; ///< [cell][vertex][component] local dof indices
+    std::vector<unsigned int> cell_active_index;
+    std::vector<double> reference_volume; ///< per quadrature point, dV in the reference configuration
+    /// Per quadrature point, the mass it carries (kg): density times reference dV, constant in time.
+    std::vector<double> point_mass;
+    std::vector<double> current_volume;
+    std::vector<materials::MaterialPointState> states;
+    std::vector<Point<dim>> point_position; ///< current quadrature point positions (after each step)
+
+    /// Per owned dof.
+    std::vector<double> mass, acceleration, gravity_force, support_force, previous_internal_force,
+        previous_external_force;
+    /// Per owned dof: the constant load that holds the initial state in equilibrium (set_geostatic_stress).
+    std::vector<double> held_load;
+    /// Per owned dof: the far-field springs' force -K u now and at the previous step.
+    std::vector<double> spring_force, previous_spring_force;
+    /// Local damping factor and, per owned dof, its force of the last step.
+    double local_damping = 0.0;
+    std::vector<double> previous_damping_force;
+    std::vector<char> constrained;
+
+    /// This rank's material terms of the last assembly with a material update, not yet summed.
+    double local_elastic_energy = 0.0;
+    double local_plastic_work = 0.0;
+    double local_viscous_work = 0.0;
+    /// Per quadrature point: the bulk-viscosity pressure of the last step (Pa, positive in compression).
+    std::vector<double> viscous_pressure;
+    /// Dashpot work of the last velocity update on this rank, not yet summed.
+    double pending_absorbed_energy = 0.0;
+    double pending_step_change_energy = 0.0;
+    std::vector<Tensor<1, dim>> absorbing_velocity;
+
+    /// Per owned node: its dofs (local indices).
+    std::vector<std::array<unsigned int, dim>> node_dofs;
+    /// Owned nodes with dashpots and their damping blocks (N s/m).
+    std::vector<unsigned int> absorbing_nodes;
+    std::vector<Tensor<2, dim>> absorbing_damping;
+    /// Their far-field spring blocks (N/m), zero without Boundary conditions/Far-field stiffness factor.
+    std::vector<Tensor<2, dim>> absorbing_stiffness;
+
+    /// Nodes driven at a prescribed velocity in one component (a rigid punch).
+    struct Drive
+    {
+      std::vector<unsigned int> dofs;
+      std::function<double(double)> velocity;
+      double reaction = 0.0; ///< N, summed over all ranks
+    };
+    std::array<Drive, dim> drives; ///< by component; without dofs a drive is idle
+
+    std::vector<std::pair<std::vector<FacePoint>, TractionFunction>> tractions;
+    NodalForceCallback nodal_force_callback;
+    std::vector<Point<dim>> callback_positions;
+    std::vector<Tensor<1, dim>> callback_velocities, callback_forces;
+
+    double current_time = 0.0;
+    unsigned int steps = 0;
+    double previous_time_step = 0.0;
+    double stable_step = 0.0;
+    EnergyBalance energy;
+
+    std::vector<std::pair<double, std::string>> pvd_records;
+    std::ostringstream energy_table;
+    std::vector<XDMFEntry> xdmf_entries;
+  };
+} // namespace penetrator::solver
