@@ -9,6 +9,7 @@
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/grid/tria.h>
 #include <gmsh.h>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -185,18 +186,25 @@ namespace penetrator::geometry
     const auto vertex = [&](const std::size_t i) -> const dealii::Point<2> & {
       return outline.vertices[i % n];
     };
-    std::vector<bool> corner(n, false);
+    // Where the boundary id changes the vertex always stays; where the
+    // outline only turns, it stays if it is at least half a local size from
+    // its kept neighbours, so that the crinkles of a deformed surface (a few
+    // tenths of a cell) do not leave tiny boundary edges beside large cells.
+    std::vector<bool> id_changes(n, false), turns(n, false);
     for (std::size_t i = 0; i < n; ++i)
       {
         const std::size_t previous = (i + n - 1) % n;
         const dealii::Tensor<1, 2> in = vertex(i) - vertex(previous);
         const dealii::Tensor<1, 2> out = vertex(i + 1) - vertex(i);
-        corner[i] = outline.segment_boundary_ids[previous] != outline.segment_boundary_ids[i] ||
-                    in * out < std::cos(10.0 * M_PI / 180.0) * in.norm() * out.norm();
+        id_changes[i] = outline.segment_boundary_ids[previous] != outline.segment_boundary_ids[i];
+        turns[i] = in * out < std::cos(10.0 * M_PI / 180.0) * in.norm() * out.norm();
       }
     std::size_t start = 0;
-    while (start < n && !corner[start])
+    while (start < n && !id_changes[start])
       ++start;
+    if (start == n)
+      for (start = 0; start < n && !turns[start];)
+        ++start;
     start %= n;
 
     SoilOutline result;
@@ -204,10 +212,16 @@ namespace penetrator::geometry
       {
         const std::size_t i = (start + k) % n;
         const double size = graded_size(parameters, guide_rod_radius, vertex(i));
-        const bool far_enough =
-            result.vertices.empty() || result.vertices.back().distance(vertex(i)) >= 1.5 * size;
+        const double from_last = result.vertices.empty() ? std::numeric_limits<double>::max()
+                                                         : result.vertices.back().distance(vertex(i));
+        std::size_t next_fixed = i + 1;
+        while (!id_changes[next_fixed % n] && next_fixed < i + n)
+          ++next_fixed;
+        const double to_next_fixed = vertex(next_fixed).distance(vertex(i));
+        const bool far_enough = from_last >= 1.5 * size;
         const bool closes_too_short_a_gap = vertex(start).distance(vertex(i)) < 0.75 * size;
-        if (corner[i] || (far_enough && !(k > 0 && closes_too_short_a_gap)))
+        const bool kept_turn = turns[i] && from_last >= 0.5 * size && to_next_fixed >= 0.5 * size;
+        if (k == 0 || id_changes[i] || kept_turn || (far_enough && !closes_too_short_a_gap))
           {
             result.vertices.push_back(vertex(i));
             result.segment_boundary_ids.push_back(outline.segment_boundary_ids[i]);
@@ -424,23 +438,36 @@ namespace penetrator::geometry
 
   SoilOutline extract_outline(const dealii::Triangulation<2, 2> &triangulation)
   {
+    return extract_outline(triangulation, triangulation.get_vertices());
+  }
+
+  SoilOutline extract_outline(const dealii::Triangulation<2, 2> &triangulation,
+                              const std::vector<dealii::Point<2>> &vertex_positions)
+  {
+    if (triangulation.n_levels() > 1)
+      throw std::invalid_argument("extract_outline: the triangulation is refined; it needs the coarse mesh");
+    if (vertex_positions.size() != triangulation.n_vertices())
+      throw std::invalid_argument("extract_outline: " + std::to_string(vertex_positions.size()) +
+                                  " vertex positions for a triangulation of " +
+                                  std::to_string(triangulation.n_vertices()) + " vertices");
     // Boundary edge a -> b with the soil on its left, keyed by a.
     std::map<unsigned int, std::pair<unsigned int, unsigned int>> next_vertex_and_id;
     std::map<unsigned int, dealii::Point<2>> position;
-    for (const auto &cell : triangulation.active_cell_iterators())
+    for (auto cell = triangulation.begin(0); cell != triangulation.end(0); ++cell)
       {
-        if (cell->is_artificial())
-          continue;
+        dealii::Point<2> centre;
+        for (const unsigned int v : cell->vertex_indices())
+          centre += vertex_positions[cell->vertex_index(v)] / double(cell->n_vertices());
         for (const unsigned int f : cell->face_indices())
           if (cell->face(f)->at_boundary())
             {
               const auto face = cell->face(f);
               unsigned int a = face->vertex_index(0);
               unsigned int b = face->vertex_index(1);
-              dealii::Point<2> pa = face->vertex(0);
-              dealii::Point<2> pb = face->vertex(1);
+              dealii::Point<2> pa = vertex_positions[a];
+              dealii::Point<2> pb = vertex_positions[b];
               const dealii::Tensor<1, 2> along = pb - pa;
-              const dealii::Tensor<1, 2> inward = cell->center() - pa;
+              const dealii::Tensor<1, 2> inward = centre - pa;
               if (along[0] * inward[1] - along[1] * inward[0] < 0.0)
                 {
                   std::swap(a, b);

@@ -76,7 +76,10 @@ namespace penetrator::geometry
   /**
    * The outline without the vertices a coarser boundary does not need, as
    * mesh_soil_outline() uses it: a vertex stays if a boundary id changes
-   * there, if the outline turns there by more than 10 degrees, or if it is at
+   * there; if the outline turns there by more than 10 degrees and it is at
+   * least half a local size from the last vertex kept and from the next
+   * change of boundary id (a crinkle of a deformed surface, a few tenths of
+   * a cell, would leave a tiny edge beside large cells); or if it is at
    * least 1.5 local sizes from the last vertex kept. An old mesh's boundary,
    * at spacing h, thus keeps every other vertex of its straight runs, which
    * the doubled-then-subdivided mesh gives back at spacing h; straight runs
@@ -124,4 +127,14 @@ namespace penetrator::geometry
    * coarse mesh of a distributed one).
    */
   SoilOutline extract_outline(const dealii::Triangulation<2, 2> &triangulation);
+
+  /**
+   * The same outline with the vertices at `vertex_positions` (indexed as
+   * triangulation.get_vertices(), e.g. the current configuration of a
+   * deformed soil). Reads the coarse cells, artificial ones included, so
+   * that every rank of an unrefined distributed triangulation gets the whole
+   * outline; throws std::invalid_argument for a refined triangulation.
+   */
+  SoilOutline extract_outline(const dealii::Triangulation<2, 2> &triangulation,
+                              const std::vector<dealii::Point<2>> &vertex_positions);
 } // namespace penetrator::geometry
