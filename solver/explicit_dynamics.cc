@@ -173,9 +173,7 @@ namespace penetrator::solver
         communicator);
     force_scale = p_wave_modulus * std::pow(largest_volume, 2.0 / 3.0);
     internal_force_sum = std::make_unique<OrderIndependentSum>(partitioner, force_scale);
-    point_mass.resize(reference_volume.size());
-    for (unsigned int p = 0; p < point_mass.size(); ++p)
-      point_mass[p] = parameters.density * reference_volume[p];
+    reference_density.assign(reference_volume.size(), parameters.density);
     reference_position.update_ghost_values();
     compute_lumped_mass();
   }
@@ -185,15 +183,17 @@ namespace penetrator::solver
   {
     // Row-sum lumping of the consistent mass: positive on the axis too,
     // where nodal (Lobatto) quadrature would give zero in the axisymmetric case.
-    const double largest_point_mass = Utilities::MPI::max(
-        point_mass.empty() ? 0.0 : *std::max_element(point_mass.begin(), point_mass.end()), communicator);
-    OrderIndependentSum lumped_mass(partitioner, largest_point_mass);
+    double largest_point_mass = 0.0;
+    for (unsigned int p = 0; p < reference_volume.size(); ++p)
+      largest_point_mass = std::max(largest_point_mass, reference_density[p] * reference_volume[p]);
+    OrderIndependentSum lumped_mass(partitioner, Utilities::MPI::max(largest_point_mass, communicator));
     for (unsigned int c = 0; c < cell_active_index.size(); ++c)
       for (unsigned int q = 0; q < n_points; ++q)
         for (unsigned int v = 0; v < n_vertices; ++v)
           for (unsigned int d = 0; d < dim; ++d)
             lumped_mass.add(cell_dofs[(c * n_vertices + v) * dim + d],
-                            tables.value[q][v] * point_mass[c * n_points + q]);
+                            reference_density[c * n_points + q] * tables.value[q][v] *
+                                reference_volume[c * n_points + q]);
     lumped_mass.compress();
     lumped_mass.throw_if_lost("a lumped mass", communicator);
     for (unsigned int i = 0; i < n_owned_dofs; ++i)
@@ -535,7 +535,7 @@ namespace penetrator::solver
             const double mean = trace(stress) / 3.0;
             const double volumetric = mean_dilatation ? mean_volumetric_increment : volumetric_increment[q];
 
-            const double density = point_mass[point] / volume[q];
+            const double density = reference_density[point] * reference_volume[point] / volume[q];
             const double wave_speed = std::sqrt(p_wave_modulus / density);
             double point_viscous_pressure = 0.0, viscous_speed = 0.0;
             if (time_step > 0.0 && volumetric < 0.0)

@@ -17,6 +17,7 @@ namespace penetrator::solver
     constexpr unsigned int n_vertices = Implementation::n_vertices, n_points = Implementation::n_points;
     std::array<Point<dim>, n_vertices> vertices;
     std::array<Tensor<1, dim>, n_vertices> velocities;
+    std::array<double, n_points> masses;
     for (unsigned int c = 0; c < m.cell_active_index.size(); ++c)
       {
         const unsigned int *dofs = &m.cell_dofs[c * Implementation::dofs_per_cell];
@@ -33,7 +34,9 @@ namespace penetrator::solver
         cell.point_positions = ArrayView<const Point<dim>>(m.point_position.data() + c * n_points, n_points);
         cell.states = ArrayView<const materials::MaterialPointState>(m.states.data() + c * n_points, n_points);
         cell.volumes = ArrayView<const double>(m.current_volume.data() + c * n_points, n_points);
-        cell.masses = ArrayView<const double>(m.point_mass.data() + c * n_points, n_points);
+        for (unsigned int q = 0; q < n_points; ++q)
+          masses[q] = m.reference_density[c * n_points + q] * m.reference_volume[c * n_points + q];
+        cell.masses = ArrayView<const double>(masses.data(), n_points);
         visit(cell);
       }
   }
@@ -52,8 +55,8 @@ namespace penetrator::solver
   double ExplicitDynamics<dim>::total_mass() const
   {
     double mass = 0.0;
-    for (const double point_mass : impl->point_mass)
-      mass += point_mass;
+    for (std::size_t p = 0; p < impl->reference_volume.size(); ++p)
+      mass += impl->reference_density[p] * impl->reference_volume[p];
     return Utilities::MPI::sum(mass, impl->communicator);
   }
 
@@ -90,7 +93,7 @@ namespace penetrator::solver
 
     m.states = carried.states;
     for (std::size_t p = 0; p < n_points; ++p)
-      m.point_mass[p] = carried.densities[p] * m.reference_volume[p];
+      m.reference_density[p] = carried.densities[p];
     m.compute_lumped_mass();
     m.compute_gravity_force();
 

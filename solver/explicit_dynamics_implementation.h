@@ -197,8 +197,13 @@ namespace penetrator::solver
     std::vector<unsigned int> cell_dofs; ///< [cell][vertex][component] local dof indices
     std::vector<unsigned int> cell_active_index;
     std::vector<double> reference_volume; ///< per quadrature point, dV in the reference configuration
-    /// Per quadrature point, the mass it carries (kg): density times reference dV, constant in time.
-    std::vector<double> point_mass;
+    /**
+     * Per quadrature point, the density of the reference configuration
+     * (kg/m^3): the point carries the constant mass reference_density
+     * reference_volume. Density everywhere on a first mesh; a
+     * remesh carries it over.
+     */
+    std::vector<double> reference_density;
     std::vector<double> current_volume;
     std::vector<materials::MaterialPointState> states;
     std::vector<Point<dim>> point_position; ///< current quadrature point positions (after each step)

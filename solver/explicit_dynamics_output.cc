@@ -115,7 +115,7 @@ namespace penetrator::solver
         double current = 0.0, cell_mass = 0.0;
         for (unsigned int q = 0; q < n_points; ++q)
           {
-            cell_mass += m.point_mass[c * n_points + q];
+            cell_mass += m.reference_density[c * n_points + q] * m.reference_volume[c * n_points + q];
             current += m.current_volume[c * n_points + q];
           }
         cell_values.back()[index] = cell_mass / current;
