@@ -13,8 +13,11 @@ add_project_library(impact
     gnuplot_plot.cc
     finite_element_outputs.cc
     finite_element_penetration.cc
+    finite_element_remeshing.cc
     parameter_file.cc
     parameter_range_check.cc
+    remeshing_parameters.cc
+    remeshing_table.cc
     resistance_curve_parameters.cc
     resistance_curve_plot.cc
     resistance_curve_run.cc

@@ -4,6 +4,7 @@
 #include "impact/depth_curve_plot.h"
 #include "impact/finite_element_outputs.h"
 #include "impact/finite_element_penetration.h"
+#include "impact/remeshing_table.h"
 #include "materials/mohr_coulomb.h"
 
 #include <chrono>
@@ -93,11 +94,16 @@ namespace penetrator::impact
     warn_about_nearly_incompressible_soil(log, parameters, model.stable_time_step());
 
     std::vector<BlowRecord> records;
+    std::vector<RemeshRecord> remeshes;
+    const RemeshingParameters &remeshing = sequence.remeshing;
     // The closed-form curve from the FE settled depth, once blow 0 is done.
     std::vector<ImpactRecord> closed_form_from_fe_start;
     // Not the curve of an earlier run in the same directory.
     if (is_root)
-      std::filesystem::remove(directory / "closed_form_from_fe_start.csv");
+      {
+        std::filesystem::remove(directory / "closed_form_from_fe_start.csv");
+        std::filesystem::remove(directory / "remeshing.csv");
+      }
     unsigned int frame = 0;
     std::string plot_message;
     const auto write_results = [&] {
@@ -135,6 +141,15 @@ namespace penetrator::impact
             const double elapsed = std::chrono::duration<double>(clock::now() - start).count();
             const double seconds_left = blow > 0 ? elapsed / (blow + 1) * (n_blows - blow) : 0.0;
             report_blow(log, records.back(), n_blows, parameters.impacts.impact_energy, wall, seconds_left);
+
+            if (blow < n_blows && remeshing.due_after(blow, records.back().min_scaled_jacobian,
+                                                      records.back().max_aspect_ratio))
+              {
+                remeshes.push_back(model.remesh(blow));
+                report_remesh(log, remeshes.back());
+                if (is_root)
+                  write_remeshing_csv((directory / "remeshing.csv").string(), remeshes);
+              }
           }
       }
     catch (const std::exception &error)
@@ -153,7 +168,10 @@ namespace penetrator::impact
     const BlowRecord &last = records.back();
     const double reference = closed_form.at(std::min<std::size_t>(last.blow, closed_form.size() - 1)).depth;
     log << "  depth after " << last.blow << " blows: finite-element " << last.depth * 1e3
-        << " mm, closed-form " << reference * 1e3 << " mm (ratio " << last.depth / reference << ")\n"
+        << " mm, closed-form " << reference * 1e3 << " mm (ratio " << last.depth / reference << ")";
+    if (remeshing.enabled)
+      log << ", " << remeshes.size() << " remesh(es) (" << (directory / "remeshing.csv").string() << ")";
+    log << "\n"
         << "  wrote " << (directory / "depth_vs_impact.csv").string() << ", "
         << (directory / "comparison.csv").string() << ", " << (directory / "solution.pvd").string() << "\n  "
         << plot_message << std::endl;

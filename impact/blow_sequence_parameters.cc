@@ -89,6 +89,7 @@ namespace penetrator::impact
                       "resistance.csv, with the plot fe_resistance.<Output/Plot format>.");
     prm.leave_subsection();
     ResistanceCurveParameters::declare_parameters(prm);
+    RemeshingParameters::declare_parameters(prm);
   }
 
   void BlowSequenceParameters::parse_parameters(dealii::ParameterHandler &prm)
@@ -120,5 +121,6 @@ namespace penetrator::impact
     check_parameter_range(s + "Maximum blow duration", maximum_blow_duration, "s", positive());
     check_parameter_range(s + "Sub-blow frame interval", sub_blow_frame_interval, "s", positive());
     resistance_curve.parse_parameters(prm);
+    remeshing.parse_parameters(prm);
   }
 } // namespace penetrator::impact

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "impact/remeshing_parameters.h"
 #include "impact/resistance_curve_parameters.h"
 
 namespace dealii
@@ -60,6 +61,8 @@ namespace penetrator::impact
     RunMode run_mode = RunMode::blows;
     /// Subsection "Resistance curve", declared and read with this one; used with RunMode::resistance_curve.
     ResistanceCurveParameters resistance_curve;
+    /// Subsection "Remeshing", declared and read with this one.
+    RemeshingParameters remeshing;
 
     static void declare_parameters(dealii::ParameterHandler &prm);
     /** Reads the subsection and checks every entry (std::invalid_argument naming it). */

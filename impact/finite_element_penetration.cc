@@ -1,4 +1,4 @@
-#include "impact/finite_element_penetration.h"
+#include "impact/finite_element_penetration_implementation.h"
 
 #include "geometry/penetrator_surface_mesh.h"
 #include "geometry/rigid_surface.h"
@@ -20,45 +20,10 @@
 
 namespace penetrator::impact
 {
-  namespace
-  {
-    // The cumulative terms the per-blow audit takes differences of.
-    struct EnergyTotals
-    {
-      solver::PenetrationEnergyTerms terms;
-      double rod_work = 0.0;
-      double bottom_displacement = 0.0; ///< mean vertical displacement of the soil's bottom, m
-    };
-  } // namespace
-
-  struct FiniteElementPenetration::Implementation
-  {
-    Implementation(const RunParameters &parameters, MPI_Comm communicator);
-
-    EnergyTotals energy_totals() const;
-    double kinetic_energy() const;
-    /// The viscous damper on the penetrator during a damped settling, N s/m.
-    double settling_body_damping() const;
-    /// Runs from the current state until rest; the body's velocity is already set.
-    BlowRecord run_until_rest(unsigned int blow, const EnergyTotals &before,
-                              const std::function<void(double)> &frame_writer);
-
-    RunParameters parameters;
-    MPI_Comm communicator;
-    dealii::parallel::distributed::Triangulation<2> triangulation;
-    geometry::PenetratorBoundaryMesh<2> penetrator_mesh;
-    std::unique_ptr<geometry::RigidSurface<2>> surface;
-    std::unique_ptr<solver::ExplicitDynamics<2>> soil;
-    std::unique_ptr<solver::PenetratorContact<2>> contact;
-    std::unique_ptr<solver::PenetratorSurfaceOutput<2>> penetrator_output;
-    std::unique_ptr<solver::PlasticZoneTable> plastic_zone_table;
-    double weight_gravity; ///< gravity acting on the penetrator, m/s^2 (0 without Include weight)
-  };
-
   FiniteElementPenetration::Implementation::Implementation(const RunParameters &run, MPI_Comm comm)
       : parameters(run)
       , communicator(comm)
-      , triangulation(comm)
+      , triangulation(std::make_unique<dealii::parallel::distributed::Triangulation<2>>(comm))
       , weight_gravity(run.impacts.include_weight ? run.gravity : 0.0)
   {
     const double shell_radius = parameters.penetrator.shell_radius;
@@ -67,7 +32,7 @@ namespace penetrator::impact
           return geometry::mesh_axisymmetric_soil(parameters.soil_domain, parameters.mesh, shell_radius);
         },
         communicator);
-    geometry::create_triangulation(mesh, triangulation);
+    geometry::create_triangulation(mesh, *triangulation);
 
     const geometry::PenetratorShape shape(shell_radius, parameters.penetrator.caliber_radius_head,
                                           parameters.penetrator.total_length);
@@ -78,19 +43,25 @@ namespace penetrator::impact
         (std::filesystem::path(parameters.output.directory) / "plastic_zone_solver.csv").string(),
         communicator);
 
-    soil = std::make_unique<solver::ExplicitDynamics<2>>(triangulation, parameters.engine,
+    soil = std::make_unique<solver::ExplicitDynamics<2>>(*triangulation, parameters.engine,
                                                          parameters.soil.mohr_coulomb);
     const double k0 = 1.0 - std::sin(parameters.soil.mohr_coulomb.friction_angle);
     soil->set_geostatic_stress(k0);
 
+    solver::RigidBodyState<2> start;
+    start.position[1] = -parameters.impacts.initial_embedment;
+    contact = make_contact(start);
+  }
+
+  std::unique_ptr<solver::PenetratorContact<2>>
+  FiniteElementPenetration::Implementation::make_contact(const solver::RigidBodyState<2> &state)
+  {
     solver::RigidBody<2> body;
     body.mass = parameters.penetrator.mass;
     body.gravity = weight_gravity;
-    solver::RigidBodyState<2> start;
-    start.position[1] = -parameters.impacts.initial_embedment;
-    contact = std::make_unique<solver::PenetratorContact<2>>(
+    return std::make_unique<solver::PenetratorContact<2>>(
         *soil, communicator, *surface, parameters.soil_domain.guide_rod_radius, parameters.contact,
-        parameters.soil.interface_friction_angle, parameters.engine.cfl_safety_factor, body, start);
+        parameters.soil.interface_friction_angle, parameters.engine.cfl_safety_factor, body, state);
   }
 
   double FiniteElementPenetration::Implementation::settling_body_damping() const
@@ -122,13 +93,14 @@ namespace penetrator::impact
     EnergyTotals e;
     e.terms = solver::penetration_energy_terms(soil->energy_balance(), c);
     e.rod_work = c.rod_work_on_soil;
-    e.bottom_displacement = soil->mean_boundary_displacement(geometry::soil_boundary_id::bottom, 1);
+    e.bottom_displacement =
+        bottom_displacement_offset + soil->mean_boundary_displacement(geometry::soil_boundary_id::bottom, 1);
     return e;
   }
 
   BlowRecord FiniteElementPenetration::Implementation::run_until_rest(
       const unsigned int blow, const EnergyTotals &before,
-      const std::function<void(double)> &frame_writer)
+      const std::function<void(double)> &frame_writer, const bool settling_only)
   {
     const auto &sequence = parameters.blow_sequence;
     const double reference_energy = parameters.impacts.impact_energy;
@@ -148,10 +120,15 @@ namespace penetrator::impact
     // Penetration phase = plastic re-landings, at the first stop whose descent
     // (since the strike or the previous stop) did less plastic work than
     // Blow sequence/Elastic re-landing fraction of W.
-    bool penetrating = true, moved_down = false;
+    bool penetrating = !settling_only, moved_down = false;
     double plastic_at_last_stop = soil->energy_balance().plastic_dissipation;
     BlowPhases phases;
-    const bool damped_settling = sequence.settling == BlowSequenceParameters::Settling::damped;
+    const bool damped_settling = settling_only || sequence.settling == BlowSequenceParameters::Settling::damped;
+    if (settling_only)
+      {
+        soil->set_local_damping(sequence.settling_damping_factor);
+        contact->set_body_damping(settling_body_damping());
+      }
     for (;;)
       {
         soil->advance();
@@ -306,7 +283,7 @@ namespace penetrator::impact
 
   unsigned long long FiniteElementPenetration::n_cells() const
   {
-    return impl->triangulation.n_global_active_cells();
+    return impl->triangulation->n_global_active_cells();
   }
 
   void FiniteElementPenetration::write_frame(const unsigned int frame, const double time_value)

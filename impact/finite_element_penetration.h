@@ -98,6 +98,31 @@ namespace penetrator::impact
     double time = 0.0;           ///< simulated time since the push began, s
   };
 
+  /**
+   * What one remesh did (a row of remeshing.csv), SI units: the meshes, what
+   * the state transfer changed, and the damped re-equilibration after it.
+   */
+  struct RemeshRecord
+  {
+    unsigned int blow = 0; ///< the remesh follows this blow
+    unsigned long long cells_before = 0, cells_after = 0;
+    double min_scaled_jacobian_before = 0.0, min_scaled_jacobian_after = 0.0;
+    double max_aspect_ratio_before = 0.0, max_aspect_ratio_after = 0.0;
+    double axial_force_before = 0.0; ///< contact force on the penetrator at rest on the old mesh, N
+    double axial_force_after = 0.0;  ///< the same at rest after the re-equilibration, N
+    double stored_energy_before = 0.0; ///< elastic energy of the soil on the old mesh, J
+    double stored_energy_after = 0.0;  ///< the same right after the transfer, J
+    double mass_before = 0.0;          ///< soil mass, kg
+    double projected_mass = 0.0;       ///< of the projected density on the new mesh before its correction, kg
+    double mass_after = 0.0;           ///< soil mass on the new mesh, kg
+    double remeshing_energy = 0.0;     ///< kinetic plus stored energy the transfer added, J
+    unsigned long long points_pulled_inside = 0; ///< new points outside the old mesh (StateTransferReport)
+    unsigned int solver_iterations = 0;          ///< largest CG iteration count of the projections
+    /// The damped re-equilibration on the new mesh, from the transfer to rest.
+    BlowRecord reequilibration;
+    double wall_time = 0.0; ///< s, meshing, transfer and re-equilibration
+  };
+
   /** What FiniteElementPenetration::push_at_constant_speed() did. */
   struct ResistanceCurve
   {
@@ -134,6 +159,17 @@ namespace penetrator::impact
      * sub-blow frame times (time since the blow in s).
      */
     BlowRecord strike(unsigned int blow, const std::function<void(double time_in_blow)> &frame_writer);
+
+    /**
+     * Remeshes the soil at rest after blow @p blow (Remeshing): the outline
+     * of its current configuration meshed anew by gmsh with the sizes of
+     * Mesh, the fine zone reaching Remeshing/Fine zone below the tip beneath
+     * the tip; the state carried over by solver::transfer_state; the
+     * penetrator put on the new mesh as it was; then a damped
+     * re-equilibration to rest. The run's time, energies and ParaView series
+     * go on. Throws std::runtime_error if gmsh cannot mesh the outline.
+     */
+    RemeshRecord remesh(unsigned int blow);
 
     double tip_depth() const;
     /**

@@ -27,3 +27,12 @@ target_compile_definitions(resistance_curve_run_test PRIVATE
   PENETRATOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(resistance_curve_run_test penetrator)
 target_include_directories(resistance_curve_run_test PRIVATE ${PROJECT_SOURCE_DIR})
+
+add_gtest(remeshing_run_test SOURCES remeshing_run_test.cc DEPENDS GTest::gtest_main
+  LABELS integration TIMEOUT 900)
+target_compile_definitions(remeshing_run_test PRIVATE
+  PENETRATOR_EXECUTABLE="$<TARGET_FILE:penetrator>"
+  PENETRATOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MPIEXEC_EXECUTABLE="${MPIEXEC_EXECUTABLE}")
+add_dependencies(remeshing_run_test penetrator)
+target_include_directories(remeshing_run_test PRIVATE ${PROJECT_SOURCE_DIR})

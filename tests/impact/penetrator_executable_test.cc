@@ -290,12 +290,12 @@ TEST_F(PenetratorExecutable, PrintedDefaultsAreACompleteDocumentedParameterFile)
       else
         documentation.clear();
     }
-  // The fourteen subsections' 61 entries (update when entries are added).
-  EXPECT_EQ(entries, 61u);
+  // The fifteen subsections' 66 entries (update when entries are added).
+  EXPECT_EQ(entries, 66u);
   for (const char *subsection :
        {"Penetrator", "Soil", "Environment", "Impacts", "Closed-form model", "Output", "Parameter sweep",
         "Soil domain", "Mesh", "Time stepping", "Boundary conditions", "Contact", "Blow sequence",
-        "Resistance curve"})
+        "Resistance curve", "Remeshing"})
     EXPECT_NE(printed.standard_output.find(std::string("subsection ") + subsection), std::string::npos)
         << subsection;
 

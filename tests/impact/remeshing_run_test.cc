@@ -1,0 +1,108 @@
+// Remeshing in a run (Remeshing subsection): the coarse case
+// (parameter_files/coarse_five_blows.prm) remeshed after every blow on two
+// ranks, as a user runs it.
+// - Every remesh is a row of remeshing.csv with the columns.
+// - The new mesh is good again: a scaled Jacobian of at least 0.3 (measured
+//   0.36 to 0.56 after each of the four remeshes), better than the old one
+//   whenever that was below 0.3.
+// - The mass is conserved to round-off (the density correction), and the
+//   projection alone changes it by less than 1e-4 (measured at most 1.2e-5:
+//   the new boundary cuts the old one's corners by a fraction of a cell).
+// - The transfer changes the stored elastic energy by less than 2e-3 W
+//   (measured 4.5e-4 to 1.1e-3 J: the projection smooths the stress peaks
+//   at the nose), and the energy it adds is booked (remeshing_energy_J).
+// - The curve goes on smoothly: the damped re-equilibration moves the
+//   penetrator by less than 2 % of the blow's increment (measured at most
+//   1.1 %), each blow still goes deeper, and the audit of every blow closes
+//   as without remeshing (3e-3 W; measured at most 2.8e-3 W).
+// - Without remeshing there is no remeshing.csv.
+
+#include "tests/impact/penetrator_run_support.h"
+
+#include <cmath>
+#include <vector>
+
+namespace
+{
+  namespace fs = std::filesystem;
+  using penetrator::testing::read;
+  using penetrator::testing::read_table;
+  using penetrator::testing::RunResult;
+  using penetrator::testing::Table;
+  using penetrator::testing::write;
+
+  const std::string coarse_file =
+      std::string(PENETRATOR_SOURCE_DIR) + "/parameter_files/coarse_five_blows.prm";
+  const std::string two_ranks = std::string(MPIEXEC_EXECUTABLE) + " -np 2";
+
+  class RemeshingRun : public penetrator::testing::PenetratorRun
+  {
+  protected:
+    // The coarse case with entries appended (a later `set` of an entry wins).
+    RunResult run_coarse(const std::string &appended, const std::string &name)
+    {
+      write(scratch / (name + ".prm"), read(coarse_file) + "\n" + appended + "\n");
+      return run("--output-directory '" + (scratch / name).string() + "' '" +
+                     (scratch / (name + ".prm")).string() + "'",
+                 two_ranks);
+    }
+  };
+
+  TEST_F(RemeshingRun, RemeshesRestoreTheQualityAndTheBlowsGoOn)
+  {
+    const RunResult result =
+        run_coarse("subsection Remeshing\nset Enable remeshing = true\nset Every number of blows = 1\nend",
+                   "remeshed");
+    ASSERT_EQ(result.exit_status, 0) << result.standard_error;
+    EXPECT_NE(result.standard_output.find("remeshed after blow 1"), std::string::npos) << result.standard_output;
+
+    const Table remeshes = read_table(scratch / "remeshed" / "remeshing.csv");
+    EXPECT_EQ(remeshes.header,
+              "blow,cells_before,cells_after,min_scaled_jacobian_before,min_scaled_jacobian_after,"
+              "max_aspect_ratio_before,max_aspect_ratio_after,axial_force_before_N,axial_force_after_N,"
+              "stored_energy_before_J,stored_energy_after_J,mass_before_kg,projected_mass_kg,mass_after_kg,"
+              "remeshing_energy_J,points_pulled_inside,solver_iterations,reequilibration_steps,"
+              "reequilibration_plastic_work_J,reequilibration_damping_work_J,reequilibration_depth_change_m,"
+              "reequilibration_energy_residual_J,wall_time_s");
+    const Table blows = read_table(scratch / "remeshed" / "depth_vs_impact.csv");
+    ASSERT_EQ(blows.rows.size(), 6u);
+    // After blows 1 to 4; not after the last.
+    ASSERT_EQ(remeshes.rows.size(), 4u);
+    const double impact_energy = 1.0; // J, Impacts/Impact energy of the coarse case
+    for (unsigned int k = 0; k < remeshes.rows.size(); ++k)
+      {
+        const auto &row = remeshes.rows[k];
+        const unsigned int blow = k + 1;
+        EXPECT_EQ(row.at("blow"), blow);
+        EXPECT_GT(row.at("cells_after"), 0.5 * row.at("cells_before"));
+        EXPECT_GE(row.at("min_scaled_jacobian_after"), 0.3) << "blow " << blow;
+        if (row.at("min_scaled_jacobian_before") < 0.3)
+          EXPECT_GT(row.at("min_scaled_jacobian_after"), row.at("min_scaled_jacobian_before"));
+        EXPECT_NEAR(row.at("mass_after_kg") / row.at("mass_before_kg"), 1.0, 1e-12);
+        EXPECT_NEAR(row.at("projected_mass_kg") / row.at("mass_before_kg"), 1.0, 1e-4);
+        EXPECT_LT(std::abs(row.at("stored_energy_after_J") - row.at("stored_energy_before_J")),
+                  2e-3 * impact_energy);
+        EXPECT_NE(row.at("remeshing_energy_J"), 0.0);
+        EXPECT_GT(row.at("solver_iterations"), 0.0);
+        EXPECT_GT(row.at("reequilibration_steps"), 0.0);
+        EXPECT_LT(std::abs(row.at("reequilibration_depth_change_m")),
+                  0.02 * blows.rows[blow].at("increment_m"))
+            << "blow " << blow;
+      }
+    for (unsigned int blow = 1; blow < blows.rows.size(); ++blow)
+      {
+        const auto &row = blows.rows[blow];
+        EXPECT_GT(row.at("increment_m"), 0.0) << "blow " << blow;
+        EXPECT_LE(std::abs(row.at("energy_residual_J")), 3e-3 * impact_energy) << "blow " << blow;
+      }
+  }
+
+  TEST_F(RemeshingRun, NoRemeshingNoTable)
+  {
+    fs::create_directories(scratch / "old");
+    write(scratch / "old" / "remeshing.csv", "left from an earlier run\n");
+    const RunResult result = run_coarse("subsection Impacts\nset Number of impacts = 1\nend", "old");
+    ASSERT_EQ(result.exit_status, 0) << result.standard_error;
+    EXPECT_FALSE(fs::exists(scratch / "old" / "remeshing.csv"));
+  }
+} // namespace
