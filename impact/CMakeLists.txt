@@ -4,6 +4,7 @@ add_project_library(impact
     blow_sequence.cc
     blow_sequence_parameters.cc
     bracketed_root.cc
+    closed_form_failure_mechanism.cc
     closed_form_model.cc
     closed_form_outputs.cc
     closed_form_study.cc
@@ -15,6 +16,7 @@ add_project_library(impact
     finite_element_penetration.cc
     parameter_file.cc
     parameter_range_check.cc
+    plastic_zone_plot.cc
     resistance_curve_parameters.cc
     resistance_curve_plot.cc
     resistance_curve_run.cc

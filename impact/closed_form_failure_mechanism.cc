@@ -42,7 +42,9 @@ namespace penetrator::impact
 
   double ClosedFormFailureMechanism::depth_below_tip() const
   {
-    double lowest = -tip_depth;
+    if (transition_region.empty())
+      return 0.0;
+    double lowest = transition_region.front()[1];
     for (const auto *outline : {&compacted_region, &transition_region, &passive_region})
       for (const SectionPoint &point : *outline)
         lowest = std::min(lowest, point[1]);

@@ -73,8 +73,11 @@ namespace penetrator::impact
     /** A point of the spiral, theta in [0, pi/2] turned from the ray EA. */
     SectionPoint spiral_point(double theta) const;
 
-    /** Tip height minus the lowest point of the drawn outlines, m: how far the mechanism reaches below the
-     * tip. */
+    /**
+     * Tip height minus the lowest point of the drawn outlines, m: how far the
+     * mechanism reaches below the tip, negative when it lies wholly above
+     * it (as the solver's plastic-zone depth), 0 for a mechanism of zero size.
+     */
     double depth_below_tip() const;
 
     /** The largest distance of the drawn outlines from the axis, m (Q's, region III's far corner). */

@@ -1,8 +1,11 @@
 #include "impact/finite_element_outputs.h"
 
+#include "geometry/concave_arc_nose.h"
+#include "impact/closed_form_failure_mechanism.h"
 #include "solver/atomic_file.h"
 
 #include <algorithm>
+#include <filesystem>
 
 namespace penetrator::impact
 {
@@ -56,5 +59,91 @@ namespace penetrator::impact
               << fe.increment / shifted.increment << '\n';
         }
     });
+  }
+
+  namespace
+  {
+    std::string failure_mechanism_frame_name(const unsigned int blow)
+    {
+      return "closed_form_failure_mechanism_blow_" + std::to_string(blow) + ".vtp";
+    }
+
+    // VTK's XML PolyData, ASCII: small (three outlines) and readable.
+    void write_failure_mechanism_frame(std::ostream &out, const ClosedFormFailureMechanism &mechanism)
+    {
+      const std::vector<SectionPoint> *regions[] = {&mechanism.compacted_region, &mechanism.transition_region,
+                                                    &mechanism.passive_region};
+      std::size_t n_points = 0, n_polygons = 0;
+      for (const auto *outline : regions)
+        if (!outline->empty())
+          {
+            n_points += outline->size();
+            ++n_polygons;
+          }
+      out.precision(12);
+      out << "<?xml version=\"1.0\"?>\n"
+          << "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n<PolyData>\n"
+          << "<Piece NumberOfPoints=\"" << n_points << "\" NumberOfVerts=\"0\" NumberOfLines=\"0\" "
+          << "NumberOfStrips=\"0\" NumberOfPolys=\"" << n_polygons << "\">\n"
+          << "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+      for (const auto *outline : regions)
+        for (const SectionPoint &point : *outline)
+          out << point[0] << ' ' << point[1] << " 0\n";
+      out << "</DataArray>\n</Points>\n<Polys>\n<DataArray type=\"Int64\" Name=\"connectivity\" "
+             "format=\"ascii\">\n";
+      for (std::size_t i = 0; i < n_points; ++i)
+        out << i << (i + 1 < n_points ? ' ' : '\n');
+      out << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+      std::size_t offset = 0;
+      for (const auto *outline : regions)
+        if (!outline->empty())
+          out << (offset += outline->size()) << '\n';
+      out << "</DataArray>\n</Polys>\n<CellData Scalars=\"region\">\n"
+          << "<DataArray type=\"Int32\" Name=\"region\" format=\"ascii\">\n";
+      for (std::size_t region = 0; region < 3; ++region)
+        if (!regions[region]->empty())
+          out << region + 1 << '\n';
+      out << "</DataArray>\n</CellData>\n</Piece>\n</PolyData>\n</VTKFile>\n";
+    }
+  } // namespace
+
+  void write_failure_mechanism_series(const std::string &directory, const geometry::ConcaveArcNose &nose,
+                                      const double friction_angle, const std::vector<BlowRecord> &records)
+  {
+    const std::filesystem::path folder(directory);
+    std::vector<ClosedFormFailureMechanism> mechanisms;
+    for (const BlowRecord &record : records)
+      {
+        // A tip a rounding error above the surface is at the surface.
+        mechanisms.push_back(construct_failure_mechanism(nose, friction_angle, std::max(record.depth, 0.0)));
+        solver::write_file_atomically(
+            (folder / failure_mechanism_frame_name(record.blow)).string(),
+            [&](std::ostream &out) { write_failure_mechanism_frame(out, mechanisms.back()); });
+      }
+    solver::write_file_atomically(
+        (folder / "closed_form_failure_mechanism.pvd").string(), [&](std::ostream &out) {
+          out << "<?xml version=\"1.0\"?>\n"
+              << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n<Collection>\n";
+          for (const BlowRecord &record : records)
+            out << "<DataSet timestep=\"" << record.blow << "\" group=\"\" part=\"0\" file=\""
+                << failure_mechanism_frame_name(record.blow) << "\"/>\n";
+          out << "</Collection>\n</VTKFile>\n";
+        });
+    solver::write_file_atomically(
+        (folder / "closed_form_failure_mechanism.csv").string(), [&](std::ostream &out) {
+          out.precision(12);
+          out << "blow,tip_depth_m,mechanism_depth_below_tip_m,mechanism_radius_m,mechanism_volume_m3\n";
+          for (std::size_t i = 0; i < records.size(); ++i)
+            out << records[i].blow << ',' << mechanisms[i].tip_depth << ',' << mechanisms[i].depth_below_tip()
+                << ',' << mechanisms[i].radius() << ',' << mechanisms[i].volume() << '\n';
+        });
+  }
+
+  void write_failure_mechanism_series(const RunParameters &parameters, const std::vector<BlowRecord> &records)
+  {
+    const geometry::ConcaveArcNose nose(parameters.penetrator.shell_radius,
+                                        parameters.penetrator.caliber_radius_head);
+    write_failure_mechanism_series(parameters.output.directory, nose,
+                                   parameters.soil.mohr_coulomb.friction_angle, records);
   }
 } // namespace penetrator::impact

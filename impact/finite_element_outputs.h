@@ -6,6 +6,11 @@
 #include <string>
 #include <vector>
 
+namespace penetrator::geometry
+{
+  class ConcaveArcNose;
+}
+
 namespace penetrator::impact
 {
   /**
@@ -50,4 +55,24 @@ namespace penetrator::impact
   void write_comparison_csv(const std::string &path, const std::vector<BlowRecord> &finite_element,
                             const std::vector<ImpactRecord> &closed_form,
                             const std::vector<ImpactRecord> &closed_form_from_fe_start);
+
+  /**
+   * The closed form's failure mechanism (closed_form_failure_mechanism.h) at
+   * the tip depth of each of @p records, for drawing beside the plastic zone
+   * (scripts/paraview/plastic_zone.py), into @p directory:
+   * - closed_form_failure_mechanism.pvd, the blows as time values, each a
+   *   closed_form_failure_mechanism_blow_<blow>.vtp: the outlines of regions
+   *   I, II and III as polygons in the coordinates of solution.pvd
+   *   (x = r, y = z, m), cell data `region` = 1, 2, 3;
+   * - closed_form_failure_mechanism.csv:
+   *   blow,tip_depth_m,mechanism_depth_below_tip_m,mechanism_radius_m,mechanism_volume_m3,
+   *   the measures of plastic_zone_solver.csv taken of the mechanism.
+   * Every file is written atomically; call it on one rank.
+   */
+  void write_failure_mechanism_series(const std::string &directory, const geometry::ConcaveArcNose &nose,
+                                      double friction_angle, const std::vector<BlowRecord> &records);
+
+  /** The same for a run: its Output/Directory, its nose and its soil's friction angle. */
+  void write_failure_mechanism_series(const RunParameters &parameters,
+                                      const std::vector<BlowRecord> &records);
 } // namespace penetrator::impact

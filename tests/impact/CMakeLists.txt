@@ -1,5 +1,8 @@
 add_gtest(closed_form_model_test SOURCES closed_form_model_test.cc DEPENDS impact GTest::gtest_main)
 add_gtest(closed_form_numerics_test SOURCES closed_form_numerics_test.cc DEPENDS impact GTest::gtest_main)
+add_gtest(closed_form_failure_mechanism_test SOURCES closed_form_failure_mechanism_test.cc
+  DEPENDS impact GTest::gtest_main)
+add_gtest(plastic_zone_outputs_test SOURCES plastic_zone_outputs_test.cc DEPENDS impact GTest::gtest_main)
 
 add_gtest(penetrator_executable_test SOURCES penetrator_executable_test.cc DEPENDS GTest::gtest_main
   LABELS integration)
