@@ -7,17 +7,22 @@ add_gtest(test_penetrator_surface_output SOURCES test_penetrator_surface_output.
 
 # The run directory the ParaView checks read: a short `penetrator` run (two
 # blows of the coarse case), with solution.pvd, penetrator.pvd and the
-# solver's own plastic_zone_solver.csv for the same threshold.
+# solver's own plastic_zone_solver.csv for the same threshold, and the closed
+# form's failure mechanism series.
 # The two ParaView tests take turns: two `xvfb-run -a` started at once can
 # pick the same display.
 set(PARAVIEW_TEST_RUN_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plastic_zone_run)
 set(PARAVIEW_TEST_THRESHOLD 0.01)
 set(PARAVIEW_TEST_BLOWS 0 1 2)
 
+# The closed form's failure mechanism of a run directory, from its parameters
+# and depth_vs_impact.csv, for runs that do not write it themselves.
+add_project_executable(write_failure_mechanism SOURCES write_failure_mechanism.cc DEPENDS impact)
+
 add_test(NAME paraview_make_run
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/make_penetrator_run.sh $<TARGET_FILE:penetrator>
     ${PROJECT_SOURCE_DIR}/parameter_files/coarse_five_blows.prm ${PARAVIEW_TEST_RUN_DIRECTORY}
-    ${PARAVIEW_TEST_THRESHOLD})
+    ${PARAVIEW_TEST_THRESHOLD} $<TARGET_FILE:write_failure_mechanism>)
 set_tests_properties(paraview_make_run PROPERTIES
   FIXTURES_SETUP paraview_run LABELS integration TIMEOUT 600
   ENVIRONMENT "${PENETRATOR_TEST_ENVIRONMENT}")

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Runs scripts/paraview/plastic_zone.py as a user does (xvfb-run -a pvbatch)
 # on a run directory and checks what it wrote against the solver's own
-# measure in that directory (compare_plastic_zone.py).
+# measure in that directory (compare_plastic_zone.py), the framing of its
+# section pictures and that they follow the zone (check_zone_pictures.py),
+# and that it wrote the animation.
 #
 #   check_plastic_zone.sh RUN_DIRECTORY THRESHOLD OUTPUT_DIRECTORY BLOW...
 # Exits 77 (ctest: skipped) when ParaView's pvbatch or xvfb-run is missing.
@@ -24,14 +26,23 @@ require_paraview_programs
 rm -rf "${output_directory}"
 width=640
 height=480
+margin=0.3
 with_x_display pvbatch "${scripts}/plastic_zone.py" "${run_directory}" --threshold "${threshold}" \
-  --blows "$@" --output-directory "${output_directory}" --image-size "${width}" "${height}"
+  --blows "$@" --output-directory "${output_directory}" --image-size "${width}" "${height}" \
+  --margin "${margin}" --animation --zone-masks
 
 shopt -s nullglob
-images=("${output_directory}"/plastic_zone_blow_*.png)
-if ((${#images[@]} != $#)); then
-  echo "FAILED: ${#images[@]} images in ${output_directory} for the $# blows $*"
+images=("${output_directory}"/plastic_zone_section_blow_*.png "${output_directory}"/plastic_zone_revolved_blow_*.png)
+if ((${#images[@]} != 2 * $#)); then
+  echo "FAILED: ${#images[@]} images in ${output_directory} for the $# blows $* (a section and a revolved view each)"
+  exit 1
+fi
+animation=${output_directory}/plastic_zone_section.ogv
+if [[ ! -s ${animation} ]]; then
+  echo "FAILED: no animation ${animation}"
   exit 1
 fi
 pvpython "${here}/compare_plastic_zone.py" "${run_directory}/plastic_zone_solver.csv" \
   "${output_directory}/plastic_zone.csv" "${width}" "${height}" "${images[@]}"
+pvpython "${here}/check_zone_pictures.py" "${run_directory}/plastic_zone_solver.csv" "${margin}" \
+  "${output_directory}" "$@"
