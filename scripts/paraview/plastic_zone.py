@@ -207,6 +207,8 @@ def union_of_zone_bounds(filters, blows, axisymmetric):
 def strain_lookup_table(threshold, largest_strain):
     """Log scale from the threshold up: the soil below it (not in the zone) in a neutral grey."""
     lookup_table = simple.GetColorTransferFunction(penetrator_view.PLASTIC_STRAIN)
+    # From a linear scale each time, so that the colours are mapped to log space once only.
+    lookup_table.UseLogScale = 0
     lookup_table.ApplyPreset("Inferno (matplotlib)", True)
     top = largest_strain if largest_strain > threshold else 10.0 * threshold
     lookup_table.AutomaticRescaleRangeMode = "Never"
@@ -220,6 +222,16 @@ def strain_lookup_table(threshold, largest_strain):
     lookup_table.UseBelowRangeColor = 1
     lookup_table.BelowRangeColor = BELOW_THRESHOLD_GREY
     return lookup_table
+
+
+def with_loggable_strain(soil_reader):
+    """The soil with its strain made fit for the log scale: a strain of exactly 0 has no
+    logarithm, and VTK draws it black whatever the NaN colour; 1e-30 added makes it a value below
+    the range (grey) and changes no other value."""
+    loggable = simple.Calculator(Input=soil_reader)
+    loggable.ResultArrayName = penetrator_view.PLASTIC_STRAIN
+    loggable.Function = f"{penetrator_view.PLASTIC_STRAIN} + 1e-30"
+    return loggable
 
 
 def dark_text(bar_or_text):
@@ -238,12 +250,7 @@ def show_section(view, soil_reader, penetrator_reader, mechanism_reader, frame):
     # Overlays lie a little in front of the soil (towards the camera), so that they are drawn
     # over it rather than fighting it for the same depth.
     in_front = [0.0, 0.0, 1e-3 * frame.half_height]
-    # A strain of exactly 0 has no logarithm, and VTK draws it black whatever the NaN colour:
-    # 1e-30 added makes it a value below the range (grey) and changes no other value.
-    loggable = simple.Calculator(Input=soil_reader)
-    loggable.ResultArrayName = penetrator_view.PLASTIC_STRAIN
-    loggable.Function = f"{penetrator_view.PLASTIC_STRAIN} + 1e-30"
-    soil_display = simple.Show(loggable, view)
+    soil_display = simple.Show(with_loggable_strain(soil_reader), view)
     simple.ColorBy(soil_display, ("POINTS", penetrator_view.PLASTIC_STRAIN))
     # Unlit: the section is a flat map, its colours those of the colour bar.
     soil_display.Ambient, soil_display.Diffuse = 1.0, 0.0
@@ -422,11 +429,11 @@ def render(readers, axisymmetric, filters, blows, arguments, output_directory, l
 
     revolved = simple.CreateView("RenderView")
     revolved.ViewSize = image_size
-    soil_display = penetrator_view.show_run(revolved, soil_reader, penetrator_reader, axisymmetric)
-    simple.ColorBy(soil_display, ("POINTS", penetrator_view.PLASTIC_STRAIN))
+    penetrator_view.show_run(revolved, with_loggable_strain(soil_reader), penetrator_reader, axisymmetric)
     bar = simple.GetScalarBar(simple.GetColorTransferFunction(penetrator_view.PLASTIC_STRAIN), revolved)
     bar.Title = "equivalent plastic strain (log scale)"
     bar.RangeLabelFormat = "%-#.2g"
+    dark_text(bar)
     show_blow_number(revolved, soil_reader)
     # show_run applies its own colour map and colouring rescales it: put the log scale back.
     strain_lookup_table(arguments.threshold, largest_strain)
