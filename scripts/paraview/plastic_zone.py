@@ -234,6 +234,27 @@ def with_loggable_strain(soil_reader):
     return loggable
 
 
+def plain_colour(display, colour):
+    """One colour for the whole of what the display shows, no colour map."""
+    display.ColorArrayName = [None, ""]
+    display.AmbientColor = display.DiffuseColor = colour
+
+
+def place_legend(view, display, array, title, bottom, length):
+    """The display's colour legend, vertical in the legend strip from `bottom` (a fraction of the
+    image's height) up for `length`."""
+    display.SetScalarBarVisibility(view, True)
+    legend = simple.GetScalarBar(simple.GetColorTransferFunction(array), view)
+    legend.Title = title
+    legend.ComponentTitle = ""
+    legend.WindowLocation = "Any Location"
+    legend.Orientation = "Vertical"
+    legend.Position = [1.0 - 0.8 * Frame.LEGEND_STRIP, bottom]
+    legend.ScalarBarLength = length
+    dark_text(legend)
+    return legend
+
+
 def dark_text(bar_or_text):
     """Dark text; a colour bar also gets a white panel, being drawn over the soil."""
     for name in ("TitleColor", "LabelColor", "Color"):
@@ -256,17 +277,9 @@ def show_section(view, soil_reader, penetrator_reader, mechanism_reader, frame):
     soil_display.Ambient, soil_display.Diffuse = 1.0, 0.0
     # The strain is constant in each cell: colour the vertices, there is nothing to interpolate.
     soil_display.InterpolateScalarsBeforeMapping = 0
-    lookup_table = simple.GetColorTransferFunction(penetrator_view.PLASTIC_STRAIN)
-    soil_display.SetScalarBarVisibility(view, True)
-    bar = simple.GetScalarBar(lookup_table, view)
-    bar.Title = "equivalent plastic strain (log scale)"
-    bar.ComponentTitle = ""
+    bar = place_legend(view, soil_display, penetrator_view.PLASTIC_STRAIN,
+                       "equivalent plastic strain (log scale)", bottom=0.05, length=0.42)
     bar.RangeLabelFormat = "%-#.2g"
-    bar.WindowLocation = "Any Location"
-    bar.Orientation = "Vertical"
-    bar.Position = [1.0 - 0.8 * Frame.LEGEND_STRIP, 0.05]
-    bar.ScalarBarLength = 0.42
-    dark_text(bar)
 
     # "Yielding now": the outline of the cells where at least half the Gauss points are on the
     # yield surface. The cells have their own copies of their vertices, so they are merged
@@ -280,16 +293,14 @@ def show_section(view, soil_reader, penetrator_reader, mechanism_reader, frame):
     outline = simple.FeatureEdges(Input=simple.ExtractSurface(Input=merged))
     outline.BoundaryEdges, outline.FeatureEdges, outline.NonManifoldEdges, outline.ManifoldEdges = 1, 0, 0, 0
     outline_display = simple.Show(outline, view)
-    outline_display.ColorArrayName = [None, ""]
-    outline_display.AmbientColor = outline_display.DiffuseColor = YIELDING_OUTLINE_COLOUR
+    plain_colour(outline_display, YIELDING_OUTLINE_COLOUR)
     outline_display.LineWidth = 3.0
     outline_display.Position = in_front
 
     if penetrator_reader is not None:
         penetrator_display = simple.Show(penetrator_reader, view)
         penetrator_display.SetRepresentationType("Wireframe")
-        penetrator_display.ColorArrayName = [None, ""]
-        penetrator_display.AmbientColor = penetrator_display.DiffuseColor = [0.0, 0.0, 0.0]
+        plain_colour(penetrator_display, [0.0, 0.0, 0.0])
         penetrator_display.LineWidth = 4.0
         penetrator_display.Position = in_front
 
@@ -303,14 +314,7 @@ def show_section(view, soil_reader, penetrator_reader, mechanism_reader, frame):
         regions.IndexedColors = [component for colour in MECHANISM_COLOURS for component in colour]
         mechanism_display.LineWidth = 2.5
         mechanism_display.Position = in_front
-        mechanism_display.SetScalarBarVisibility(view, True)
-        legend = simple.GetScalarBar(regions, view)
-        legend.Title = "closed-form mechanism"
-        legend.ComponentTitle = ""
-        legend.WindowLocation = "Any Location"
-        legend.Position = [1.0 - 0.8 * Frame.LEGEND_STRIP, 0.58]
-        legend.ScalarBarLength = 0.28
-        dark_text(legend)
+        place_legend(view, mechanism_display, "region", "closed-form mechanism", bottom=0.58, length=0.28)
 
     # The length scale: a bar of a round number of millimetres, about a fifth of the frame wide,
     # in the lower left corner, and its label.
@@ -319,13 +323,11 @@ def show_section(view, soil_reader, penetrator_reader, mechanism_reader, frame):
     start = [corner[0] + 0.06 * frame.half_width, corner[1] + 0.08 * frame.half_height, in_front[2]]
     bar_line = simple.Line(Point1=start, Point2=[start[0] + length, start[1], start[2]])
     bar_display = simple.Show(bar_line, view)
-    bar_display.ColorArrayName = [None, ""]
-    bar_display.AmbientColor = bar_display.DiffuseColor = [0.0, 0.0, 0.0]
+    plain_colour(bar_display, [0.0, 0.0, 0.0])
     bar_display.LineWidth = 5.0
     label = simple.a3DText(Text=f"{length * 1e3:g} mm")
     label_display = simple.Show(label, view)
-    label_display.ColorArrayName = [None, ""]
-    label_display.AmbientColor = label_display.DiffuseColor = [0.0, 0.0, 0.0]
+    plain_colour(label_display, [0.0, 0.0, 0.0])
     text_height = 0.07 * frame.half_height
     label_display.Scale = [text_height, text_height, 1.0]
     label_display.Position = [start[0], start[1] + 0.6 * text_height, in_front[2]]
@@ -356,8 +358,7 @@ def white_background(view):
 def show_zone_mask(view, filters):
     """The zone alone, solid black on white, for checking the framing of the section images."""
     display = simple.Show(filters.zone, view)
-    display.ColorArrayName = [None, ""]
-    display.AmbientColor = display.DiffuseColor = [0.0, 0.0, 0.0]
+    plain_colour(display, [0.0, 0.0, 0.0])
     display.Ambient, display.Diffuse = 1.0, 0.0
     view.OrientationAxesVisibility = 0
     white_background(view)

@@ -26,11 +26,15 @@ camera: --zone-masks).
 
 import csv
 import itertools
+import os
 import sys
 
 import numpy
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOImage import vtkPNGReader
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from check_report import finish  # noqa: E402
 
 LEGEND_STRIP = 0.25  # scripts/paraview/plastic_zone.py, Frame.LEGEND_STRIP
 PIXEL_TOLERANCE = 3
@@ -114,10 +118,7 @@ def main():
         if green < 20:
             failures.append(f"blow {blow:g}: the closed-form failure mechanism is not drawn ({green} pixels)")
 
-    print(f"{len(failures)} failed")
-    for failure in failures:
-        print("FAILED: " + failure)
-    sys.exit(1 if failures else 0)
+    finish(failures, checks=2 + len(list(itertools.combinations(blows, 2))) + len(blows))
 
 
 if __name__ == "__main__":

@@ -15,11 +15,15 @@ handful of colours (not blank, not a single colour).
 """
 
 import csv
+import os
 import sys
 
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOImage import vtkPNGReader
 import numpy
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from check_report import finish  # noqa: E402
 
 COLUMNS = ["plastic_zone_depth_below_tip_m", "plastic_zone_radius_m", "plastic_zone_volume_m3"]
 HEADER = ["blow"] + COLUMNS
@@ -79,11 +83,7 @@ def main():
         problem = check_image(image, int(width), int(height))
         if problem:
             failures.append(problem)
-    checks = 3 * len(paraview) + len(images)
-    print(f"{checks - len(failures)} passed, {len(failures)} failed")
-    for failure in failures:
-        print("FAILED: " + failure)
-    sys.exit(1 if failures else 0)
+    finish(failures, checks=3 * len(paraview) + len(images))
 
 
 if __name__ == "__main__":
