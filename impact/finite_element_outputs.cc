@@ -2,6 +2,7 @@
 
 #include "geometry/concave_arc_nose.h"
 #include "impact/closed_form_failure_mechanism.h"
+#include "impact/plastic_zone_plot.h"
 #include "solver/atomic_file.h"
 
 #include <algorithm>
@@ -145,5 +146,12 @@ namespace penetrator::impact
                                         parameters.penetrator.caliber_radius_head);
     write_failure_mechanism_series(parameters.output.directory, nose,
                                    parameters.soil.mohr_coulomb.friction_angle, records);
+  }
+
+  std::string write_plastic_zone_outputs(const RunParameters &parameters,
+                                         const std::vector<BlowRecord> &records)
+  {
+    write_failure_mechanism_series(parameters, records);
+    return plot_plastic_zone(parameters.output.directory, parameters.output.plot_format);
   }
 } // namespace penetrator::impact

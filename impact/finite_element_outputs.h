@@ -75,4 +75,14 @@ namespace penetrator::impact
   /** The same for a run: its Output/Directory, its nose and its soil's friction angle. */
   void write_failure_mechanism_series(const RunParameters &parameters,
                                       const std::vector<BlowRecord> &records);
+
+  /**
+   * What a finite-element run writes after each blow for reading its plastic
+   * zone, on one rank, into Output/Directory: the closed form's failure
+   * mechanism at the blows' depths (write_failure_mechanism_series), then the
+   * plot of plastic_zone_solver.csv beside it (plot_plastic_zone, in
+   * Output/Plot format). Returns the plot's one-line message.
+   */
+  std::string write_plastic_zone_outputs(const RunParameters &parameters,
+                                         const std::vector<BlowRecord> &records);
 } // namespace penetrator::impact

@@ -147,3 +147,31 @@ TEST(PlasticZonePlot, DrawsTheZoneAndTheMechanismWhenItIsThere)
   EXPECT_EQ(image.substr(1, 3), "PNG");
   EXPECT_FALSE(std::filesystem::exists(scratch.path / "plastic_zone.png.partial"));
 }
+
+TEST(PlasticZoneOutputs, ARunWritesTheMechanismAndThePlot)
+{
+  const ScratchDirectory scratch;
+  {
+    std::ofstream zone(scratch.path / "plastic_zone_solver.csv");
+    zone << "blow,plastic_zone_depth_below_tip_m,plastic_zone_radius_m,plastic_zone_volume_m3\n"
+         << "0,0,0,0\n1,0.004,0.021,2.1e-6\n";
+  }
+  impact::RunParameters parameters{};
+  parameters.output.directory = scratch.path.string();
+  parameters.output.plot_format = "none";
+  parameters.penetrator.shell_radius = 0.0175;
+  parameters.penetrator.caliber_radius_head = 2.0;
+  parameters.soil.mohr_coulomb.friction_angle = 40.0 * degree;
+  const std::string message = impact::write_plastic_zone_outputs(parameters, blows_at({0.03, 0.07}));
+  EXPECT_NE(message.find("not requested"), std::string::npos) << message;
+  // The run's own nose and friction angle, at the blows' depths.
+  const auto expected =
+      impact::construct_failure_mechanism(geometry::ConcaveArcNose(0.0175, 2.0), 40.0 * degree, 0.07);
+  const std::string table = contents(scratch.path / "closed_form_failure_mechanism.csv");
+  std::ostringstream radius;
+  radius.precision(12);
+  radius << expected.radius();
+  EXPECT_NE(table.find("\n1,0.07,"), std::string::npos) << table;
+  EXPECT_NE(table.find("," + radius.str() + ","), std::string::npos) << table;
+  EXPECT_TRUE(std::filesystem::exists(scratch.path / "closed_form_failure_mechanism_blow_1.vtp"));
+}
