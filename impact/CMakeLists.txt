@@ -4,6 +4,7 @@ add_project_library(impact
     blow_sequence.cc
     blow_sequence_parameters.cc
     bracketed_root.cc
+    closed_form_failure_mechanism.cc
     closed_form_model.cc
     closed_form_outputs.cc
     closed_form_study.cc
@@ -16,6 +17,7 @@ add_project_library(impact
     finite_element_remeshing.cc
     parameter_file.cc
     parameter_range_check.cc
+    plastic_zone_plot.cc
     remeshing_parameters.cc
     remeshing_table.cc
     resistance_curve_parameters.cc
