@@ -27,11 +27,15 @@ namespace penetrator::impact
   ClosedFormPenetrationModel::ClosedFormPenetrationModel(const geometry::ConcaveArcNose &nose,
                                                          const double shell_length, const double moving_mass,
                                                          const double weight_acceleration,
-                                                         const ClosedFormSoil &soil)
+                                                         const ClosedFormSoil &soil,
+                                                         const ResistanceFactors &factors)
       : nose_(nose)
       , shell_length_(shell_length)
+      , moving_mass_(moving_mass)
+      , weight_acceleration_(weight_acceleration)
       , weight_(moving_mass * weight_acceleration)
       , soil_(soil)
+      , factors_(factors)
       , friction_coefficient_(std::tan(soil.interface_friction_angle))
       , passive_coefficient_(materials::rankine_passive_coefficient(soil.friction_angle))
       , nq_(materials::bearing_capacity_factor_nq(soil.friction_angle))
@@ -56,7 +60,7 @@ namespace penetrator::impact
       }
 
     const double nose_slope = buried_nose_.slope;
-    const double two_pi_r_mu = 2.0 * M_PI * nose_.shell_radius() * friction_coefficient_;
+    const double two_pi_r_mu = factors_.shell * 2.0 * M_PI * nose_.shell_radius() * friction_coefficient_;
     const double sqrt_kp = std::sqrt(passive_coefficient_);
 
     // Stage 2, t = D - l: shell buried over h in [0, t].
@@ -72,10 +76,21 @@ namespace penetrator::impact
          0.5 * (nose_slope + two_pi_r_mu * soil_.unit_weight * passive_coefficient_ * L), 0.0}};
   }
 
+  ClosedFormPenetrationModel
+  ClosedFormPenetrationModel::with_resistance_factors(const ResistanceFactors &factors) const
+  {
+    return ClosedFormPenetrationModel(nose_, shell_length_, moving_mass_, weight_acceleration_, soil_,
+                                      factors);
+  }
+
   void ClosedFormPenetrationModel::check_inputs(const ClosedFormSoil &soil) const
   {
     std::ostringstream message;
-    if (nose_.caliber_radius_head() > maximum_caliber_radius_head)
+    // Written as !(x > 0) so that a NaN factor is refused too.
+    if (!(factors_.nose > 0.0) || !(factors_.shell > 0.0))
+      message << "resistance factors nose = " << factors_.nose << ", shell = " << factors_.shell
+              << " of the closed-form model must be positive";
+    else if (nose_.caliber_radius_head() > maximum_caliber_radius_head)
       message << "Penetrator/Caliber radius head = " << nose_.caliber_radius_head()
               << " is outside the range [0.5, " << maximum_caliber_radius_head
               << "] of the closed-form model (beyond it the closed-form coefficients of the buried nose "
@@ -128,7 +143,7 @@ namespace penetrator::impact
     // sigma_v and sigma_h are linear in h, the cohesive parts constant.
     const double kp = passive_coefficient_;
     const double gamma = soil_.unit_weight;
-    const double area_factor = 2.0 * M_PI * S * S;
+    const double area_factor = factors_.nose * 2.0 * M_PI * S * S;
     return {area_factor * gamma * (nq_ * cos2_w + kp * sin2_w),
             area_factor * (soil_.cohesion * (nc_ * cos2_w + 2.0 * std::sqrt(kp) * sin2_w) -
                            gamma * S * (nq_ * cos3_w + kp * cos_sin2_w))};
@@ -153,7 +168,8 @@ namespace penetrator::impact
       const double one_minus_sin = 2.0 * std::pow(std::sin(0.5 * (half_pi - beta)), 2);
       return nose_face_pressure(beta, depth - S * c) * one_minus_sin * (c + mu * s);
     };
-    return 2.0 * M_PI * S * S * integrate_gauss_legendre(p_times_w, std::acos(depth / S), half_pi);
+    return factors_.nose * 2.0 * M_PI * S * S *
+           integrate_gauss_legendre(p_times_w, std::acos(depth / S), half_pi);
   }
 
   double ClosedFormPenetrationModel::shell_resistance(const double depth) const
@@ -162,7 +178,7 @@ namespace penetrator::impact
     const double h1 = std::max(0.0, depth - l - shell_length_);
     const double h2 = std::max(0.0, depth - l);
     const double kp = passive_coefficient_;
-    return 2.0 * M_PI * nose_.shell_radius() * friction_coefficient_ *
+    return factors_.shell * 2.0 * M_PI * nose_.shell_radius() * friction_coefficient_ *
            (0.5 * soil_.unit_weight * kp * (h2 * h2 - h1 * h1) +
             2.0 * soil_.cohesion * std::sqrt(kp) * (h2 - h1));
   }

@@ -16,6 +16,24 @@ namespace penetrator::impact
     double interface_friction_angle; ///< delta, rad, in [0, pi/2)
   };
 
+  /**
+   * Efficiency factors on the two resistances of CLOSED_FORM.md section 3,
+   * an extension for calibrating the closed form to another model
+   * (impact/closed_form_calibration.h); both 1, the default, give the
+   * specification exactly. With them the resistance is
+   *   F(D) = nose F_n(D) + shell F_s(D),
+   * and the energy function G, the static sinkage and every depth follow
+   * from this F as in sections 3-4. A factor scales the whole of its
+   * resistance, cohesive and overburden parts alike and the friction on the
+   * face with them: it is an efficiency of the assumed failure mechanism,
+   * not a change of one soil parameter.
+   */
+  struct ResistanceFactors
+  {
+    double nose = 1.0;  ///< on F_n, dimensionless, > 0
+    double shell = 1.0; ///< on F_s, dimensionless, > 0
+  };
+
   /** The three stages of CLOSED_FORM.md section 3, by tip depth D. */
   enum class PenetrationStage
   {
@@ -61,16 +79,24 @@ namespace penetrator::impact
      * @param weight_acceleration g_w, m/s^2: g when the penetrator's weight
      *        is included, 0 when it is not.
      *
+     * @param factors efficiency factors on F_n and F_s (default 1 and 1:
+     *        the specification).
+     *
      * Throws std::invalid_argument, naming the parameter-file entry, for a
-     * psi above maximum_caliber_radius_head, a friction angle so close to
+     * psi above maximum_caliber_radius_head, a factor that is not positive, a friction angle so close to
      * 90 deg that Nq overflows, and a soil without strength (no cohesion and
      * no weight), for which no depth would stop the penetrator.
      */
     ClosedFormPenetrationModel(const geometry::ConcaveArcNose &nose, double shell_length, double moving_mass,
-                               double weight_acceleration, const ClosedFormSoil &soil);
+                               double weight_acceleration, const ClosedFormSoil &soil,
+                               const ResistanceFactors &factors = {});
+
+    /** The same penetrator, soil and weight with other resistance factors. */
+    ClosedFormPenetrationModel with_resistance_factors(const ResistanceFactors &factors) const;
 
     const geometry::ConcaveArcNose &nose() const { return nose_; }
     double shell_length() const { return shell_length_; }
+    const ResistanceFactors &resistance_factors() const { return factors_; }
 
     double passive_coefficient() const { return passive_coefficient_; }
     double bearing_factor_nq() const { return nq_; }
@@ -85,10 +111,10 @@ namespace penetrator::impact
     /** p(beta, h) = sigma_v cos^2 beta + sigma_h sin^2 beta, Pa. */
     double nose_face_pressure(double beta, double overburden_depth) const;
 
-    /** F_n(D), N: axial resistance of the nose at tip depth D >= 0. */
+    /** F_n(D), N: axial resistance of the nose at tip depth D >= 0, times the nose factor. */
     double nose_resistance(double depth) const;
 
-    /** F_s(D), N: shell friction at tip depth D >= 0. */
+    /** F_s(D), N: shell friction at tip depth D >= 0, times the shell factor. */
     double shell_resistance(double depth) const;
 
     /** F(D) = F_n(D) + F_s(D), N. */
@@ -137,8 +163,11 @@ namespace penetrator::impact
 
     geometry::ConcaveArcNose nose_;
     double shell_length_;
+    double moving_mass_;
+    double weight_acceleration_;
     double weight_;
     ClosedFormSoil soil_;
+    ResistanceFactors factors_;
     double friction_coefficient_;
     double passive_coefficient_;
     double nq_;
