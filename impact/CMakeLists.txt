@@ -4,6 +4,7 @@ add_project_library(impact
     blow_sequence.cc
     blow_sequence_parameters.cc
     bracketed_root.cc
+    closed_form_calibration.cc
     closed_form_model.cc
     closed_form_outputs.cc
     closed_form_study.cc
@@ -11,6 +12,7 @@ add_project_library(impact
     cubic_polynomial.cc
     depth_curve_plot.cc
     gnuplot_plot.cc
+    least_squares_fit.cc
     finite_element_outputs.cc
     finite_element_penetration.cc
     parameter_file.cc

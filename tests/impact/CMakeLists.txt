@@ -27,3 +27,5 @@ target_compile_definitions(resistance_curve_run_test PRIVATE
   PENETRATOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(resistance_curve_run_test penetrator)
 target_include_directories(resistance_curve_run_test PRIVATE ${PROJECT_SOURCE_DIR})
+
+add_gtest(closed_form_calibration_test SOURCES closed_form_calibration_test.cc DEPENDS impact GTest::gtest_main)
