@@ -11,6 +11,8 @@ namespace penetrator::impact
 {
   namespace
   {
+    constexpr double smallest_nose_factor = 1e-6;
+
     // The fitted parameters are the nose factor, then (when fitted) the shell factor.
     ResistanceFactors factors_from(const std::vector<double> &parameters)
     {
@@ -61,21 +63,28 @@ namespace penetrator::impact
         r[k] -= measured_increments[k];
       return r;
     };
-    // The specification's factors, 1, are the natural start.
+    // The specification's factors, 1, are the natural start. The nose's
+    // bound only keeps the model defined (a nose factor of 0 would stop
+    // nothing): a fit of a penetration curve never comes near it.
+    const std::vector<double> lower_bounds = {smallest_nose_factor, 0.0};
     const LeastSquaresFit fit =
-        fit_least_squares(residuals, std::vector<double>(fitted_factors, 1.0), /*positive_parameters=*/true);
+        fit_least_squares(residuals, std::vector<double>(fitted_factors, 1.0),
+                          std::vector<double>(lower_bounds.begin(), lower_bounds.begin() + fitted_factors));
 
     ClosedFormCalibration calibration;
     calibration.factors = factors_from(fit.parameters);
     calibration.standard_uncertainty = {std::sqrt(fit.covariance[0][0]),
                                         shell_reached ? std::sqrt(fit.covariance[1][1]) : 0.0};
-    calibration.shell_factor_fitted = shell_reached;
+    calibration.shell_fit = !shell_reached          ? ShellFactorFit::shell_not_reached
+                            : fit.at_lower_bound[1] ? ShellFactorFit::zero
+                                                    : ShellFactorFit::fitted;
     const double product = calibration.standard_uncertainty.nose * calibration.standard_uncertainty.shell;
-    calibration.factor_correlation = shell_reached && product > 0.0 ? fit.covariance[0][1] / product : 0.0;
+    calibration.factor_correlation = product > 0.0 ? fit.covariance[0][1] / product : 0.0;
     double squares = 0.0;
     for (const double r : fit.residuals)
       squares += r * r;
     calibration.residual_rms = std::sqrt(squares / blows);
+    // The fit's variance counts a factor left on its bound as not fitted.
     calibration.residual_standard_error = std::sqrt(fit.residual_variance);
     calibration.iterations = fit.iterations;
     calibration.one_blow_increments =
@@ -95,11 +104,14 @@ namespace penetrator::impact
     const ResistanceFactors &f = calibration.factors;
     const double nominal = impacts(f);
     // N = (G(D_target) - G(D_0)) / W is linear in each factor, so a central
-    // difference of any width is its exact derivative up to round-off.
+    // difference of any width is its exact derivative up to round-off; the
+    // width stays clear of 0, where a shell factor may sit.
+    const double nose_step = 0.1 * f.nose;
+    const double shell_step = 0.1 * std::max(f.shell, 1.0);
     const double nose_derivative =
-        (impacts({1.1 * f.nose, f.shell}) - impacts({0.9 * f.nose, f.shell})) / (0.2 * f.nose);
+        (impacts({f.nose + nose_step, f.shell}) - impacts({f.nose - nose_step, f.shell})) / (2.0 * nose_step);
     const double shell_derivative =
-        (impacts({f.nose, 1.1 * f.shell}) - impacts({f.nose, 0.9 * f.shell})) / (0.2 * f.shell);
+        (impacts({f.nose, f.shell + shell_step}) - impacts({f.nose, f.shell})) / shell_step;
     const double nose_term = nose_derivative * calibration.standard_uncertainty.nose;
     const double shell_term = shell_derivative * calibration.standard_uncertainty.shell;
     const double variance = nose_term * nose_term + shell_term * shell_term +

@@ -22,18 +22,27 @@ namespace penetrator::impact
    * uncertainty from the residual variance assumes (independent residuals
    * of equal variance).
    */
+  /** What the depth curve says about the shell factor. */
+  enum class ShellFactorFit
+  {
+    fitted,            ///< determined by the curve, with its uncertainty
+    shell_not_reached, ///< the curve stays above the nose length l: held at 1, the specification's value
+    zero,              ///< the best fit is on the bound 0: the curve shows no shell resistance
+  };
+
   struct ClosedFormCalibration
   {
     ResistanceFactors factors; ///< the fitted (or held) factors, dimensionless
-    /// One standard uncertainty of each factor, s sqrt((J^T J)^-1_jj); 0 for a held factor.
+    /// One standard uncertainty of each factor, s sqrt((J^T J)^-1_jj); 0 for a held factor or one at 0.
     ResistanceFactors standard_uncertainty;
     /**
      * The shell factor is fitted only when the curve reaches the shell (its
      * deepest depth below the nose length l); otherwise the curve says
      * nothing about it (its column of the Jacobian is zero) and it is held
-     * at 1, the specification's value.
+     * at 1. It is bounded below by 0 (no shell friction): a curve whose best
+     * fit wants less leaves it at 0, the nose factor fitted alone.
      */
-    bool shell_factor_fitted;
+    ShellFactorFit shell_fit;
     double factor_correlation;      ///< of the two fitted factors, in [-1, 1]; 0 with one
     double residual_rms;            ///< sqrt(sum r_k^2 / N), m
     double residual_standard_error; ///< s = sqrt(sum r_k^2 / (N - fitted factors)), m

@@ -87,9 +87,9 @@ namespace penetrator::impact
   {
     std::ostringstream message;
     // Written as !(x > 0) so that a NaN factor is refused too.
-    if (!(factors_.nose > 0.0) || !(factors_.shell > 0.0))
+    if (!(factors_.nose > 0.0) || !(factors_.shell >= 0.0))
       message << "resistance factors nose = " << factors_.nose << ", shell = " << factors_.shell
-              << " of the closed-form model must be positive";
+              << " of the closed-form model are outside their ranges (0, inf) and [0, inf)";
     else if (nose_.caliber_radius_head() > maximum_caliber_radius_head)
       message << "Penetrator/Caliber radius head = " << nose_.caliber_radius_head()
               << " is outside the range [0.5, " << maximum_caliber_radius_head

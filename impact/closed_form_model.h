@@ -30,8 +30,8 @@ namespace penetrator::impact
    */
   struct ResistanceFactors
   {
-    double nose = 1.0;  ///< on F_n, dimensionless, > 0
-    double shell = 1.0; ///< on F_s, dimensionless, > 0
+    double nose = 1.0;  ///< on F_n, dimensionless, > 0 (without the nose nothing stops the penetrator)
+    double shell = 1.0; ///< on F_s, dimensionless, >= 0 (0: a shell without friction)
   };
 
   /** The three stages of CLOSED_FORM.md section 3, by tip depth D. */
@@ -83,7 +83,7 @@ namespace penetrator::impact
      *        the specification).
      *
      * Throws std::invalid_argument, naming the parameter-file entry, for a
-     * psi above maximum_caliber_radius_head, a factor that is not positive, a friction angle so close to
+     * psi above maximum_caliber_radius_head, a factor out of its range, a friction angle so close to
      * 90 deg that Nq overflows, and a soil without strength (no cohesion and
      * no weight), for which no depth would stop the penetrator.
      */

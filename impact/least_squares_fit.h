@@ -31,7 +31,9 @@ namespace penetrator::impact
     std::vector<double> residuals;
     DenseMatrix jacobian;     ///< d residual_i / d parameter_j, by central differences
     double residual_variance; ///< s^2 = sum r_i^2 / (n - p), in the residuals' unit squared
-    DenseMatrix covariance;   ///< s^2 (J^T J)^-1, in the parameters' units squared
+    /// s^2 (J^T J)^-1 over the parameters off their bounds (rows and columns of those at a bound are 0).
+    DenseMatrix covariance;
+    std::vector<bool> at_lower_bound; ///< the parameter ends on its lower bound, pushed against it
     unsigned int iterations;
   };
 
@@ -47,13 +49,13 @@ namespace penetrator::impact
    * variance, estimated from the residuals themselves, s^2 (J^T J)^-1.
    *
    * Throws std::invalid_argument when there are not more residuals than
-   * parameters (no residual variance) or J^T J is singular (a parameter the
-   * residuals do not depend on), and std::runtime_error when the iteration
+   * parameters (no residual variance), a start below its bound, or J^T J
+   * is singular (a parameter the residuals do not depend on), and std::runtime_error when the iteration
    * does not converge within the settings' maximum.
    */
   LeastSquaresFit
   fit_least_squares(const std::function<std::vector<double>(const std::vector<double> &)> &residuals,
-                    const std::vector<double> &initial_parameters, bool positive_parameters,
+                    const std::vector<double> &initial_parameters, const std::vector<double> &lower_bounds,
                     const LeastSquaresSettings &settings = {});
 
   /** The inverse of a symmetric positive definite matrix by Cholesky; throws std::invalid_argument if

@@ -91,11 +91,13 @@ TEST(ResistanceFactors, ScaleTheirResistanceAndTheEnergyFunction)
     }
 }
 
-TEST(ResistanceFactors, ThatAreNotPositiveAreRefused)
+TEST(ResistanceFactors, OutOfRangeAreRefused)
 {
   EXPECT_THROW(reference_model().with_resistance_factors({0.0, 1.0}), std::invalid_argument);
-  EXPECT_THROW(reference_model().with_resistance_factors({1.0, -1.0}), std::invalid_argument);
+  EXPECT_THROW(reference_model().with_resistance_factors({1.0, -1e-9}), std::invalid_argument);
   EXPECT_THROW(reference_model().with_resistance_factors({NAN, 1.0}), std::invalid_argument);
+  EXPECT_THROW(reference_model().with_resistance_factors({1.0, NAN}), std::invalid_argument);
+  EXPECT_EQ(reference_model().with_resistance_factors({1.0, 0.0}).shell_resistance(0.2), 0.0);
 }
 
 // Oracle: linear regression y = a + b x, whose least-squares solution and
@@ -117,7 +119,7 @@ TEST(LeastSquaresFit, MatchesLinearRegression)
       r.push_back(p[0] + p[1] * x[i] - y[i]);
     return r;
   };
-  const impact::LeastSquaresFit fit = impact::fit_least_squares(residuals, {1.0, 1.0}, true);
+  const impact::LeastSquaresFit fit = impact::fit_least_squares(residuals, {1.0, 1.0}, {0.0, 0.0});
 
   const double n = x.size();
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
@@ -148,11 +150,46 @@ TEST(LeastSquaresFit, MatchesLinearRegression)
 TEST(LeastSquaresFit, RefusesTooFewResidualsAndAnUndeterminedParameter)
 {
   const auto two = [](const std::vector<double> &p) { return std::vector<double>{p[0] - 1.0, p[0] - 2.0}; };
-  EXPECT_THROW(impact::fit_least_squares(two, {1.0, 1.0}, false), std::invalid_argument);
+  const std::vector<double> unbounded(2, -HUGE_VAL);
+  EXPECT_THROW(impact::fit_least_squares(two, {1.0, 1.0}, unbounded), std::invalid_argument);
   const auto ignores_second = [](const std::vector<double> &p) {
     return std::vector<double>{p[0] - 1.0, p[0] - 2.0, p[0] - 4.0};
   };
-  EXPECT_THROW(impact::fit_least_squares(ignores_second, {1.0, 1.0}, false), std::invalid_argument);
+  EXPECT_THROW(impact::fit_least_squares(ignores_second, {1.0, 1.0}, unbounded), std::invalid_argument);
+}
+
+// Oracle: a line through data of negative slope, fitted with the slope
+// bounded below by 0, has the constrained solution slope 0 and intercept
+// the mean of y (the least-squares constant), with the intercept's variance
+// that of a mean, s^2 / n, s^2 over n - 1 degrees of freedom.
+TEST(LeastSquaresFit, StopsOnALowerBoundAndFitsTheRest)
+{
+  std::vector<double> x, y;
+  for (int i = 0; i < 10; ++i)
+    {
+      x.push_back(i);
+      y.push_back(3.0 - 0.2 * i + 0.01 * ((i * 7) % 3));
+    }
+  const auto residuals = [&](const std::vector<double> &p) {
+    std::vector<double> r;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      r.push_back(p[0] + p[1] * x[i] - y[i]);
+    return r;
+  };
+  const impact::LeastSquaresFit fit = impact::fit_least_squares(residuals, {1.0, 1.0}, {-HUGE_VAL, 0.0});
+  double mean = 0.0;
+  for (const double v : y)
+    mean += v / y.size();
+  double squares = 0.0;
+  for (const double v : y)
+    squares += (v - mean) * (v - mean);
+  EXPECT_TRUE(fit.at_lower_bound[1]);
+  EXPECT_FALSE(fit.at_lower_bound[0]);
+  EXPECT_EQ(fit.parameters[1], 0.0);
+  EXPECT_NEAR(fit.parameters[0], mean, 1e-10);
+  EXPECT_NEAR(fit.residual_variance, squares / 9.0, 1e-10);
+  EXPECT_NEAR(fit.covariance[0][0], squares / 9.0 / 10.0, 1e-8);
+  EXPECT_EQ(fit.covariance[1][1], 0.0);
 }
 
 // The oracle: a closed-form curve with known factors is given back to
@@ -166,7 +203,7 @@ TEST(ClosedFormCalibration, RecoversKnownFactorsOfASyntheticCurve)
 
   const impact::ClosedFormCalibration calibration =
       impact::calibrate_closed_form(reference_model(), depths, 1.0);
-  EXPECT_TRUE(calibration.shell_factor_fitted);
+  EXPECT_EQ(calibration.shell_fit, impact::ShellFactorFit::fitted);
   EXPECT_NEAR(calibration.factors.nose, truth.nose, 1e-6);
   EXPECT_NEAR(calibration.factors.shell, truth.shell, 1e-6);
   EXPECT_LT(calibration.residual_rms, 1e-12); // m: the depths are exact to the model's 1e-13 root tolerance
@@ -189,7 +226,7 @@ TEST(ClosedFormCalibration, HoldsTheShellFactorWhenTheCurveDoesNotReachTheShell)
   ASSERT_LT(depths.back(), reference_model().nose().length());
   const impact::ClosedFormCalibration calibration =
       impact::calibrate_closed_form(reference_model(), depths, 1.0);
-  EXPECT_FALSE(calibration.shell_factor_fitted);
+  EXPECT_EQ(calibration.shell_fit, impact::ShellFactorFit::shell_not_reached);
   EXPECT_NEAR(calibration.factors.nose, 2.5, 1e-6);
   EXPECT_EQ(calibration.factors.shell, 1.0);
   EXPECT_EQ(calibration.standard_uncertainty.shell, 0.0);
@@ -209,6 +246,21 @@ TEST(ClosedFormCalibration, AWrongModelDoesNotRecoverTheFactors)
                 std::abs(calibration.factors.shell - truth.shell),
             1e-3);
   EXPECT_GT(calibration.residual_rms, 1e-7); // m
+}
+
+// A curve made without shell resistance (shell factor 0) by a model that
+// reaches the shell: the fit ends on the bound 0 and recovers the nose factor
+// alone, the residuals zero.
+TEST(ClosedFormCalibration, EndsOnZeroForACurveWithoutShellResistance)
+{
+  const std::vector<double> depths = synthetic_curve({0.5, 0.0}, 40);
+  ASSERT_GT(depths.back(), reference_model().nose().length() + 0.01);
+  const impact::ClosedFormCalibration calibration =
+      impact::calibrate_closed_form(reference_model(), depths, 1.0);
+  EXPECT_EQ(calibration.shell_fit, impact::ShellFactorFit::zero);
+  EXPECT_EQ(calibration.factors.shell, 0.0);
+  EXPECT_NEAR(calibration.factors.nose, 0.5, 1e-6);
+  EXPECT_LT(calibration.residual_rms, 1e-12);
 }
 
 // Noise of known spread on the increments: the standard error estimates it,
