@@ -5,6 +5,7 @@ add_project_library(impact
     blow_sequence_parameters.cc
     bracketed_root.cc
     closed_form_calibration.cc
+    closed_form_calibration_run.cc
     closed_form_model.cc
     closed_form_outputs.cc
     closed_form_study.cc

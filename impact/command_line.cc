@@ -5,9 +5,14 @@ namespace penetrator::impact
   std::string command_line_usage()
   {
     return "usage: penetrator [--print-parameters] [--output-directory DIR] FILE.prm\n"
+           "       penetrator --calibrate RUN_DIR [FILE.prm]\n"
            "  --print-parameters      write a complete, commented parameter file with the defaults to\n"
            "                          standard output and exit\n"
            "  --output-directory DIR  write the results into DIR (overrides Output/Output directory)\n"
+           "  --calibrate RUN_DIR     fit the closed form's nose and shell factors to the finite-element\n"
+           "                          curve RUN_DIR/depth_vs_impact.csv, with the run's parameters from\n"
+           "                          FILE.prm or else RUN_DIR/run.log; writes RUN_DIR/calibration.csv,\n"
+           "                          RUN_DIR/calibrated_curve.csv and its plot\n"
            "  FILE.prm                the run's parameter file (deal.II ParameterHandler format)\n";
   }
 
@@ -25,6 +30,12 @@ namespace penetrator::impact
               throw CommandLineError("--output-directory needs a directory name");
             options.output_directory = argv[++i];
           }
+        else if (argument == "--calibrate")
+          {
+            if (i + 1 >= argc)
+              throw CommandLineError("--calibrate needs the directory of a finite-element run");
+            options.calibration_directory = argv[++i];
+          }
         else if (argument.rfind("--", 0) == 0)
           throw CommandLineError("unknown option '" + argument + "'");
         else if (!options.parameter_file.empty())
@@ -33,7 +44,11 @@ namespace penetrator::impact
         else
           options.parameter_file = argument;
       }
-    if (!options.print_parameters && options.parameter_file.empty())
+    if (options.calibration_directory && options.output_directory)
+      throw CommandLineError("--output-directory cannot be combined with --calibrate, which writes into the "
+                             "run directory '" +
+                             *options.calibration_directory + "'");
+    if (!options.print_parameters && !options.calibration_directory && options.parameter_file.empty())
       throw CommandLineError("no parameter file given");
     return options;
   }

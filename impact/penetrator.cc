@@ -2,6 +2,7 @@
 // describes, writing their results into the output directory.
 
 #include "impact/blow_sequence.h"
+#include "impact/closed_form_calibration_run.h"
 #include "impact/closed_form_study.h"
 #include "impact/command_line.h"
 #include "impact/parameter_file.h"
@@ -64,6 +65,15 @@ namespace
           prm.print_parameters(
               std::cout, dealii::ParameterHandler::OutputStyle(
                              dealii::ParameterHandler::PRM | dealii::ParameterHandler::KeepDeclarationOrder));
+        return;
+      }
+
+    if (options.calibration_directory)
+      {
+        // A cheap serial fit: rank 0 does it, and its error reaches main() on rank 0.
+        if (is_root)
+          impact::run_closed_form_calibration(*options.calibration_directory, options.parameter_file,
+                                              std::cout);
         return;
       }
 

@@ -29,3 +29,11 @@ add_dependencies(resistance_curve_run_test penetrator)
 target_include_directories(resistance_curve_run_test PRIVATE ${PROJECT_SOURCE_DIR})
 
 add_gtest(closed_form_calibration_test SOURCES closed_form_calibration_test.cc DEPENDS impact GTest::gtest_main)
+# Runs the executable like its neighbours above, hence integration, but takes seconds.
+add_gtest(closed_form_calibration_run_test SOURCES closed_form_calibration_run_test.cc
+  DEPENDS impact GTest::gtest_main LABELS integration)
+target_compile_definitions(closed_form_calibration_run_test PRIVATE
+  PENETRATOR_EXECUTABLE="$<TARGET_FILE:penetrator>"
+  PENETRATOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(closed_form_calibration_run_test penetrator)
+target_include_directories(closed_form_calibration_run_test PRIVATE ${PROJECT_SOURCE_DIR})
