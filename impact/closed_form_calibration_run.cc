@@ -100,14 +100,19 @@ namespace penetrator::impact
       return parse_run_parameters(prm);
     }
 
+    // A number as the CSV files write them, 12 significant digits.
+    std::string csv_number(const double value)
+    {
+      std::ostringstream text;
+      text.precision(12);
+      text << value;
+      return text.str();
+    }
+
+    // The entry @p index of @p values, or an empty field past their end.
     std::string optional_field(const std::vector<double> &values, const std::size_t index)
     {
-      if (index >= values.size())
-        return "";
-      std::ostringstream field;
-      field.precision(12);
-      field << values[index];
-      return field.str();
+      return index < values.size() ? csv_number(values[index]) : "";
     }
   } // namespace
 
@@ -201,15 +206,9 @@ namespace penetrator::impact
                               const std::string &unit) {
         out << quantity << ',' << value << ',' << uncertainty << ',' << unit << '\n';
       };
-      const auto number = [](const double value) {
-        std::ostringstream text;
-        text.precision(12);
-        text << value;
-        return text.str();
-      };
       out << "quantity,value,standard_uncertainty,unit\n";
-      row("nose_factor", calibration.factors.nose, number(calibration.standard_uncertainty.nose), "1");
-      row("shell_factor", calibration.factors.shell, number(calibration.standard_uncertainty.shell), "1");
+      row("nose_factor", calibration.factors.nose, csv_number(calibration.standard_uncertainty.nose), "1");
+      row("shell_factor", calibration.factors.shell, csv_number(calibration.standard_uncertainty.shell), "1");
       row("shell_factor_fitted", calibration.shell_fit == ShellFactorFit::fitted ? 1 : 0, "", "1");
       row("shell_factor_at_zero", calibration.shell_fit == ShellFactorFit::zero ? 1 : 0, "", "1");
       row("factor_correlation", calibration.factor_correlation, "", "1");
@@ -219,7 +218,7 @@ namespace penetrator::impact
       row("increment_residual_standard_error", calibration.residual_standard_error, "", "m");
       row("target_depth", impacts.target_depth, "", "m");
       row("impacts_to_target_depth", prediction.impacts_to_target,
-          number(prediction.impacts_to_target_uncertainty), "impacts");
+          csv_number(prediction.impacts_to_target_uncertainty), "impacts");
       row("uncalibrated_impacts_to_target_depth", uncalibrated_impacts, "", "impacts");
       row("number_of_impacts", impacts.number_of_impacts, "", "impacts");
       row("depth_after_impacts", calibrated_depth, "", "m");

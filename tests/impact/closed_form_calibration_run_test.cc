@@ -13,6 +13,7 @@
 #include "impact/run_parameters.h"
 #include "tests/impact/penetrator_run_support.h"
 
+#include <algorithm>
 #include <cmath>
 #include <deal.II/base/parameter_handler.h>
 
@@ -27,6 +28,18 @@ namespace
   const std::string reference_file =
       std::string(PENETRATOR_SOURCE_DIR) + "/parameter_files/reference_psi2.prm";
 
+  // The comma-separated fields of a CSV line, empty ones included, padded to @p count.
+  std::vector<std::string> fields_of(const std::string &line, const std::size_t count)
+  {
+    std::vector<std::string> fields;
+    std::istringstream stream(line);
+    std::string field;
+    while (std::getline(stream, field, ','))
+      fields.push_back(field);
+    fields.resize(std::max(count, fields.size()));
+    return fields;
+  }
+
   // quantity -> (value, standard uncertainty) of calibration.csv.
   std::map<std::string, std::pair<double, double>> read_calibration(const fs::path &path)
   {
@@ -37,12 +50,8 @@ namespace
     std::map<std::string, std::pair<double, double>> quantities;
     while (std::getline(csv, line))
       {
-        std::istringstream fields(line);
-        std::string name, value, uncertainty;
-        std::getline(fields, name, ',');
-        std::getline(fields, value, ',');
-        std::getline(fields, uncertainty, ',');
-        quantities[name] = {std::stod(value), uncertainty.empty() ? 0.0 : std::stod(uncertainty)};
+        const std::vector<std::string> fields = fields_of(line, 4);
+        quantities[fields[0]] = {std::stod(fields[1]), fields[2].empty() ? 0.0 : std::stod(fields[2])};
       }
     return quantities;
   }
@@ -106,12 +115,7 @@ TEST_F(CalibrationRun, RecoversTheFactorsOfAKnownCurveAndWritesTheCurve)
   unsigned int rows = 0;
   while (std::getline(curve, line))
     {
-      std::vector<std::string> fields;
-      std::istringstream stream(line);
-      std::string field;
-      while (std::getline(stream, field, ','))
-        fields.push_back(field);
-      fields.resize(7);
+      const std::vector<std::string> fields = fields_of(line, 7);
       if (rows <= 30)
         EXPECT_NEAR(std::stod(fields[1]), std::stod(fields[4]), 1e-9) << line;
       else
