@@ -37,3 +37,6 @@ target_compile_definitions(closed_form_calibration_run_test PRIVATE
   PENETRATOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(closed_form_calibration_run_test penetrator)
 target_include_directories(closed_form_calibration_run_test PRIVATE ${PROJECT_SOURCE_DIR})
+
+add_gtest(lunar_parameter_file_test SOURCES lunar_parameter_file_test.cc DEPENDS impact GTest::gtest_main)
+target_compile_definitions(lunar_parameter_file_test PRIVATE PENETRATOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
