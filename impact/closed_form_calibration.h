@@ -6,6 +6,14 @@
 
 namespace penetrator::impact
 {
+  /** What the depth curve says about the shell factor. */
+  enum class ShellFactorFit
+  {
+    fitted,            ///< determined by the curve, with its uncertainty
+    shell_not_reached, ///< the curve stays above the nose length l: held at 1, the specification's value
+    zero,              ///< the best fit is on the bound 0: the curve shows no shell resistance
+  };
+
   /**
    * The closed form (CLOSED_FORM.md) fitted to another model's depth curve,
    * e.g. a finite-element run's, by the two efficiency factors of
@@ -22,14 +30,6 @@ namespace penetrator::impact
    * uncertainty from the residual variance assumes (independent residuals
    * of equal variance).
    */
-  /** What the depth curve says about the shell factor. */
-  enum class ShellFactorFit
-  {
-    fitted,            ///< determined by the curve, with its uncertainty
-    shell_not_reached, ///< the curve stays above the nose length l: held at 1, the specification's value
-    zero,              ///< the best fit is on the bound 0: the curve shows no shell resistance
-  };
-
   struct ClosedFormCalibration
   {
     ResistanceFactors factors; ///< the fitted (or held) factors, dimensionless
