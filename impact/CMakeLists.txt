@@ -4,6 +4,8 @@ add_project_library(impact
     blow_sequence.cc
     blow_sequence_parameters.cc
     bracketed_root.cc
+    closed_form_calibration.cc
+    closed_form_calibration_run.cc
     closed_form_failure_mechanism.cc
     closed_form_model.cc
     closed_form_outputs.cc
@@ -12,6 +14,7 @@ add_project_library(impact
     cubic_polynomial.cc
     depth_curve_plot.cc
     gnuplot_plot.cc
+    least_squares_fit.cc
     finite_element_outputs.cc
     finite_element_penetration.cc
     finite_element_remeshing.cc
