@@ -113,6 +113,9 @@ namespace penetrator::impact
       write_comparison_csv((directory / "comparison.csv").string(), records, closed_form,
                            closed_form_from_fe_start);
       plot_message = plot_depth_curve(directory.string(), parameters.output.plot_format, true);
+      // The zone's plot needs a frame, the first written at the end of blow 0.
+      if (!records.empty())
+        plot_message += "\n  " + write_plastic_zone_outputs(parameters, records);
     };
 
     const auto start = clock::now();
@@ -154,7 +157,16 @@ namespace penetrator::impact
       }
     catch (const std::exception &error)
       {
-        write_results();
+        // The blows done are kept; a plot that fails as well must not hide why the run stopped.
+        std::string results_message;
+        try
+          {
+            write_results();
+          }
+        catch (const std::exception &writing_error)
+          {
+            results_message = "; writing the results failed too: " + std::string(writing_error.what());
+          }
         const std::string done = records.empty()
                                      ? std::string("no blow was completed")
                                      : "blows 0 to " + std::to_string(records.back().blow) + " are in " +
@@ -162,7 +174,7 @@ namespace penetrator::impact
         throw std::runtime_error(
             "finite-element run stopped in " +
             (blow == 0 ? std::string("the settling under the weight") : "blow " + std::to_string(blow)) +
-            ": " + error.what() + " (" + done + ")");
+            ": " + error.what() + " (" + done + ")" + results_message);
       }
 
     const BlowRecord &last = records.back();

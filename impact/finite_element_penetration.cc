@@ -50,17 +50,20 @@ namespace penetrator::impact
 
     solver::RigidBodyState<2> start;
     start.position[1] = -parameters.impacts.initial_embedment;
-    contact = make_contact(start);
+    contact = make_contact(start, parameters.contact.initial_penetration_tolerance);
   }
 
   std::unique_ptr<solver::PenetratorContact<2>>
-  FiniteElementPenetration::Implementation::make_contact(const solver::RigidBodyState<2> &state)
+  FiniteElementPenetration::Implementation::make_contact(const solver::RigidBodyState<2> &state,
+                                                         const double penetration_tolerance)
   {
+    solver::ContactParameters contact_parameters = parameters.contact;
+    contact_parameters.initial_penetration_tolerance = penetration_tolerance;
     solver::RigidBody<2> body;
     body.mass = parameters.penetrator.mass;
     body.gravity = weight_gravity;
     return std::make_unique<solver::PenetratorContact<2>>(
-        *soil, communicator, *surface, parameters.soil_domain.guide_rod_radius, parameters.contact,
+        *soil, communicator, *surface, parameters.soil_domain.guide_rod_radius, contact_parameters,
         parameters.soil.interface_friction_angle, parameters.engine.cfl_safety_factor, body, state);
   }
 

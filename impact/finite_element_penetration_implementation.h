@@ -41,8 +41,12 @@ namespace penetrator::impact
      */
     BlowRecord run_until_rest(unsigned int blow, const EnergyTotals &before,
                               const std::function<void(double)> &frame_writer, bool settling_only = false);
-    /// The penetrator on the current soil engine, in the given state.
-    std::unique_ptr<solver::PenetratorContact<2>> make_contact(const solver::RigidBodyState<2> &state);
+    /**
+     * The penetrator on the current soil engine, in the given state; soil
+     * nodes may start inside it by up to `penetration_tolerance` (m).
+     */
+    std::unique_ptr<solver::PenetratorContact<2>> make_contact(const solver::RigidBodyState<2> &state,
+                                                               double penetration_tolerance);
 
     RunParameters parameters;
     MPI_Comm communicator;

@@ -91,7 +91,12 @@ namespace penetrator::impact
     m.soil = std::move(soil);
     m.triangulation = std::move(triangulation);
     m.bottom_displacement_offset += bottom_displacement;
-    m.contact = m.make_contact(body);
+    // The soil in contact already lies inside the penetrator by its penalty
+    // penetration, and the new boundary's nodes between the old ones on the
+    // chords of the curved nose: a sagitta L^2 / (8 rho), a few hundredths of
+    // the near-axis size for the nose's curvature radius rho = 2 psi R. A
+    // tenth of that size lets them in and still refuses a broken outline.
+    m.contact = m.make_contact(body, 0.1 * m.parameters.mesh.size_near_axis);
     record.cells_after = m.triangulation->n_global_active_cells();
     const geometry::MeshQuality quality_after = solver::compute_current_mesh_quality(*m.soil, m.communicator);
     record.min_scaled_jacobian_after = quality_after.min_scaled_jacobian;

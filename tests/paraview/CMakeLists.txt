@@ -15,14 +15,10 @@ set(PARAVIEW_TEST_RUN_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plastic_zone_run)
 set(PARAVIEW_TEST_THRESHOLD 0.01)
 set(PARAVIEW_TEST_BLOWS 0 1 2)
 
-# The closed form's failure mechanism of a run directory, from its parameters
-# and depth_vs_impact.csv, for runs that do not write it themselves.
-add_project_executable(write_failure_mechanism SOURCES write_failure_mechanism.cc DEPENDS impact)
-
 add_test(NAME paraview_make_run
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/make_penetrator_run.sh $<TARGET_FILE:penetrator>
     ${PROJECT_SOURCE_DIR}/parameter_files/coarse_five_blows.prm ${PARAVIEW_TEST_RUN_DIRECTORY}
-    ${PARAVIEW_TEST_THRESHOLD} $<TARGET_FILE:write_failure_mechanism>)
+    ${PARAVIEW_TEST_THRESHOLD})
 set_tests_properties(paraview_make_run PROPERTIES
   FIXTURES_SETUP paraview_run LABELS integration TIMEOUT 600
   ENVIRONMENT "${PENETRATOR_TEST_ENVIRONMENT}")

@@ -1,11 +1,11 @@
 #!/bin/bash
 # Makes the run directory the ParaView checks read: a short finite-element
 # run of the penetrator executable, the coarse case cut to two blows, with the
-# plastic-strain threshold the checks use, and the closed form's failure
-# mechanism series (WRITE_FAILURE_MECHANISM) if the run did not write it.
-# usage: make_penetrator_run.sh PENETRATOR COARSE_PRM RUN_DIRECTORY THRESHOLD WRITE_FAILURE_MECHANISM
+# plastic-strain threshold the checks use (the run writes the closed form's
+# failure mechanism series beside its own plastic zone).
+# usage: make_penetrator_run.sh PENETRATOR COARSE_PRM RUN_DIRECTORY THRESHOLD
 set -euo pipefail
-penetrator=$1 coarse=$2 run_directory=$3 threshold=$4 write_failure_mechanism=$5
+penetrator=$1 coarse=$2 run_directory=$3 threshold=$4
 rm -rf "$run_directory"
 mkdir -p "$(dirname "$run_directory")"
 parameters="$run_directory.prm"
@@ -15,6 +15,3 @@ parameters="$run_directory.prm"
   printf 'subsection Output\n  set Plastic strain threshold = %s\n  set Plot format = none\nend\n' "$threshold"
 } > "$parameters"
 "$penetrator" --output-directory "$run_directory" "$parameters"
-if [[ ! -f "$run_directory/closed_form_failure_mechanism.pvd" ]]; then
-  "$write_failure_mechanism" "$parameters" "$run_directory"
-fi
