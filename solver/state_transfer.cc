@@ -239,18 +239,16 @@ namespace penetrator::solver
     });
 
     const MappingQEulerian<dim, Vector> current_configuration(1, vector_dof_handler, displacement);
-    std::vector<const Vector *> projected;
-    for (const Vector &field : fields)
-      projected.push_back(&field);
-    const std::vector<std::vector<double>> point_values =
-        evaluate_at_points(points, point_centres, old_triangulation, current_configuration, dof_handler,
-                           projected, communicator, report.points_pulled_inside);
-    std::vector<const Vector *> velocity_fields;
-    for (const Vector &component : velocity)
-      velocity_fields.push_back(&component);
-    const std::vector<std::vector<double>> vertex_values =
-        evaluate_at_points(vertices, vertex_centres, old_triangulation, current_configuration, dof_handler,
-                           velocity_fields, communicator, report.points_pulled_inside);
+    const auto evaluate = [&](const std::vector<Point<dim>> &at, const std::vector<Point<dim>> &centres,
+                              const auto &field_vectors) {
+      std::vector<const Vector *> field_pointers;
+      for (const Vector &field : field_vectors)
+        field_pointers.push_back(&field);
+      return evaluate_at_points(at, centres, old_triangulation, current_configuration, dof_handler,
+                                field_pointers, communicator, report.points_pulled_inside);
+    };
+    const std::vector<std::vector<double>> point_values = evaluate(points, point_centres, fields);
+    const std::vector<std::vector<double>> vertex_values = evaluate(vertices, vertex_centres, velocity);
 
     typename ExplicitDynamics<dim>::CarriedState carried;
     carried.states.resize(points.size());
