@@ -127,11 +127,12 @@ namespace penetrator::impact
     double plastic_at_last_stop = soil->energy_balance().plastic_dissipation;
     BlowPhases phases;
     const bool damped_settling = settling_only || sequence.settling == BlowSequenceParameters::Settling::damped;
+    const auto start_damped_settling = [&] {
+      soil->set_local_damping(sequence.settling_damping_factor);
+      contact->set_body_damping(settling_body_damping());
+    };
     if (settling_only)
-      {
-        soil->set_local_damping(sequence.settling_damping_factor);
-        contact->set_body_damping(settling_body_damping());
-      }
+      start_damped_settling();
     for (;;)
       {
         soil->advance();
@@ -157,10 +158,7 @@ namespace penetrator::impact
                     phases.penetration_steps = steps;
                     phases.penetration_time = soil->time() - start_time + flight_time;
                     if (damped_settling)
-                      {
-                        soil->set_local_damping(sequence.settling_damping_factor);
-                        contact->set_body_damping(settling_body_damping());
-                      }
+                      start_damped_settling();
                   }
                 plastic_at_last_stop = plastic;
               }

@@ -92,8 +92,7 @@ namespace penetrator::solver
     const double old_kinetic = old.energy.kinetic;
 
     m.states = carried.states;
-    for (std::size_t p = 0; p < n_points; ++p)
-      m.reference_density[p] = carried.densities[p];
+    m.reference_density = carried.densities;
     m.compute_lumped_mass();
     m.compute_gravity_force();
 
