@@ -34,7 +34,6 @@ namespace
   using penetrator::testing::read_table;
   using penetrator::testing::Table;
   using penetrator::testing::RunResult;
-  using penetrator::testing::write;
 
   const std::string coarse_file =
       std::string(PENETRATOR_SOURCE_DIR) + "/parameter_files/coarse_five_blows.prm";
@@ -48,14 +47,6 @@ namespace
     std::string coarse_with(const std::string &subsection, const std::string &settings) const
     {
       return read(coarse_file) + "\nsubsection " + subsection + "\n" + settings + "\nend\n";
-    }
-
-    RunResult run_file(const std::string &content, const std::string &name, const std::string &launcher = "")
-    {
-      write(scratch / (name + ".prm"), content);
-      return run("--output-directory '" + (scratch / name).string() + "' '" +
-                     (scratch / (name + ".prm")).string() + "'",
-                 launcher);
     }
   };
 

@@ -98,6 +98,15 @@ namespace penetrator::testing
               read(scratch / "stderr")};
     }
 
+    /** Writes `content` to scratch/NAME.prm and runs it with its output in scratch/NAME. */
+    RunResult run_file(const std::string &content, const std::string &name, const std::string &launcher = "") const
+    {
+      write(scratch / (name + ".prm"), content);
+      return run("--output-directory '" + (scratch / name).string() + "' '" +
+                     (scratch / (name + ".prm")).string() + "'",
+                 launcher);
+    }
+
     fs::path scratch;
   };
 } // namespace penetrator::testing

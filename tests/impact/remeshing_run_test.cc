@@ -45,10 +45,7 @@ namespace
     // The coarse case with entries appended (a later `set` of an entry wins).
     RunResult run_coarse(const std::string &appended, const std::string &name)
     {
-      write(scratch / (name + ".prm"), read(coarse_file) + "\n" + appended + "\n");
-      return run("--output-directory '" + (scratch / name).string() + "' '" +
-                     (scratch / (name + ".prm")).string() + "'",
-                 two_ranks);
+      return run_file(read(coarse_file) + "\n" + appended + "\n", name, two_ranks);
     }
   };
 
