@@ -265,7 +265,7 @@ namespace penetrator::solver
      * Writes this rank's part of the dynamic state (binary, with format
      * version, sizes and a checksum): displacements, velocities,
      * accelerations, the previous step's forces, the geostatic support
-     * forces, the quadrature points' states, positions and volumes, time, step
+     * forces, the quadrature points' states, positions, volumes and reference densities, time, step
      * count, previous and stable time step, the energies with their parts not
      * yet summed over the ranks, the elastic-energy reference, the drive's
      * reaction and the output series written so far. Not collective: every
@@ -280,8 +280,9 @@ namespace penetrator::solver
      * same coarse mesh and refinement on the same number of ranks, so that
      * p4est partitions it alike) with the same parameters, install the same
      * tractions, nodal-force callback and drive, then call load_state() in
-     * place of set_geostatic_stress(), set_velocity() and
-     * set_quadrature_point_states(). Collective. Throws std::invalid_argument
+     * place of set_geostatic_stress(), set_velocity(),
+     * set_quadrature_point_states() or start_from_carried_state() (a
+     * remeshed engine's densities are part of the state). Collective. Throws std::invalid_argument
      * on every rank alike, leaving the engine unchanged, for a stream that is
      * not an engine state of this format, is truncated or corrupted, or was
      * written on another number of ranks, for another mesh or partition,

@@ -40,7 +40,7 @@ namespace penetrator::solver
     using namespace dealii;
 
     const std::string engine_state_kind = "penetrator explicit engine state";
-    constexpr std::uint32_t engine_state_version = 3;
+    constexpr std::uint32_t engine_state_version = 4;
 
     // save_state() writes these structs field by field: a field added to them must be saved there too.
     static_assert(sizeof(materials::MaterialPointState) == 9 * sizeof(double),
@@ -178,7 +178,6 @@ namespace penetrator::solver
                                soil.dilatancy_angle, soil.tension_cutoff})
       parameters.add(value);
     parameters.add(m.parameters.mean_dilatation ? 1.0 : 0.0);
-    parameters.add(m.mass);
     parameters.add(m.absorbing_nodes);
     for (const auto *blocks : {&m.absorbing_damping, &m.absorbing_stiffness})
       for (const Tensor<2, dim> &block : *blocks)
@@ -251,6 +250,8 @@ namespace penetrator::solver
     const std::vector<double> positions = flatten<dim>(m.point_position);
     out.array(positions.data(), positions.size());
     out.array(m.current_volume.data(), m.current_volume.size());
+    // A remeshed engine's points carry the densities of the transfer (start_from_carried_state).
+    out.array(m.reference_density.data(), m.reference_density.size());
 
     // The output series, so that a resumed run's .pvd, .xdmf and energy table list every frame.
     out.value<std::uint64_t>(m.pvd_records.size());
@@ -332,6 +333,7 @@ namespace penetrator::solver
           }
         read_flattened<dim>(in, m.point_position);
         in.array(m.current_volume.data(), m.current_volume.size());
+        in.array(m.reference_density.data(), m.reference_density.size());
 
         m.pvd_records.resize(in.value<std::uint64_t>());
         for (auto &[time, file] : m.pvd_records)
@@ -355,6 +357,9 @@ namespace penetrator::solver
     throw_if_any_rank_failed(failure, m.communicator);
     m.displacement.update_ghost_values();
     m.velocity.update_ghost_values();
+    // The nodal masses and weights follow from the densities, as on the engine that saved them.
+    m.compute_lumped_mass();
+    m.compute_gravity_force();
   }
 
   template void ExplicitDynamics<2>::save_state(std::ostream &) const;

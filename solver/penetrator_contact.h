@@ -4,6 +4,7 @@
 #include "solver/explicit_dynamics.h"
 
 #include <array>
+#include <iosfwd>
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
 #include <memory>
@@ -275,7 +276,30 @@ namespace penetrator::solver
      */
     std::array<double, 2> axial_contact_force_parts() const;
 
+    /**
+     * Writes this rank's part of the contact's state (binary, with format
+     * version and checksum): the body's state and damping, every node's
+     * contact history (penalty stiffnesses, penetrations, tangential and
+     * previous forces, positions of the last step), the energies and the
+     * force on the body. Not collective: each rank its own stream, beside the
+     * engine's (ExplicitDynamics::save_state()).
+     */
+    void save_state(std::ostream &out) const;
+    /**
+     * Restores what save_state() wrote, so that the contact continues bit for
+     * bit. Make this contact on the engine that is then loaded from the same
+     * checkpoint (same mesh, ranks, body, rod and contact parameters; the
+     * constructor's initial state is replaced). Collective. Throws
+     * std::invalid_argument on every rank alike for a stream of another kind
+     * or version, a truncated or corrupted one, or one written for another
+     * setup.
+     */
+    void load_state(std::istream &in);
+
   private:
+    /// The sizes and parameters a saved state must match.
+    std::string state_signature() const;
+
     struct Implementation;
     std::unique_ptr<Implementation> impl;
   };

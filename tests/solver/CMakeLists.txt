@@ -40,6 +40,7 @@ add_gtest(test_contact_flat_punch SOURCES test_contact_flat_punch.cc DEPENDS sol
 add_gtest(test_contact_nose_indentation SOURCES test_contact_nose_indentation.cc DEPENDS solver solver_test_main LABELS integration)
 add_gtest(test_checkpoint_engine SOURCES test_checkpoint_engine.cc DEPENDS solver solver_test_main LABELS unit)
 add_gtest(test_checkpoint_engine_mpi SOURCES test_checkpoint_engine_mpi.cc DEPENDS solver solver_test_main LABELS unit MPI_RANKS 2 TIMEOUT 120)
+add_gtest(test_checkpoint_contact SOURCES test_checkpoint_contact.cc DEPENDS solver solver_test_main LABELS unit)
 add_gtest(test_checkpoint_directory SOURCES test_checkpoint_directory.cc DEPENDS solver GTest::gtest_main LABELS unit)
 add_gtest(test_checkpoint_kill SOURCES test_checkpoint_kill.cc DEPENDS solver GTest::gtest LABELS unit)
 add_gtest(test_current_mesh_quality SOURCES test_current_mesh_quality.cc DEPENDS solver solver_test_main LABELS unit
