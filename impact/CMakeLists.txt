@@ -15,6 +15,7 @@ add_project_library(impact
     depth_curve_plot.cc
     gnuplot_plot.cc
     least_squares_fit.cc
+    finite_element_checkpoint.cc
     finite_element_outputs.cc
     finite_element_penetration.cc
     finite_element_remeshing.cc
@@ -24,6 +25,8 @@ add_project_library(impact
     remeshing_parameters.cc
     remeshing_table.cc
     resistance_curve_parameters.cc
+    resume_parameters.cc
+    run_checkpoint.cc
     resistance_curve_plot.cc
     resistance_curve_run.cc
     run_parameters.cc

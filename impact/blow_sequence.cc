@@ -6,12 +6,16 @@
 #include "impact/finite_element_penetration.h"
 #include "impact/remeshing_table.h"
 #include "materials/mohr_coulomb.h"
+#include "solver/checkpoint_directory.h"
 
 #include <chrono>
 #include <cmath>
+#include <csignal>
+#include <cstdlib>
 #include <deal.II/base/mpi.h>
 #include <filesystem>
 #include <iomanip>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
@@ -73,38 +77,79 @@ namespace penetrator::impact
            << " steps per simulated millisecond";
       log << line.str() << std::endl;
     }
+
+    /**
+     * Fault injection for the tests of interrupted runs
+     * (tests/impact/resume_run_test.cc): with the environment variable
+     * PENETRATOR_KILL_DURING_CHECKPOINT=N the process kills itself with
+     * SIGKILL halfway through writing checkpoint N (the model's files
+     * written, the run's not, the checkpoint not committed), the moment a
+     * timed kill from outside can hardly hit.
+     */
+    void kill_if_asked_to(const unsigned int checkpoint_number)
+    {
+      const char *const number = std::getenv("PENETRATOR_KILL_DURING_CHECKPOINT");
+      if (number != nullptr && std::to_string(checkpoint_number) == number)
+        std::raise(SIGKILL);
+    }
   } // namespace
 
-  void run_blow_sequence(const RunParameters &parameters, const ClosedFormPenetrationModel &closed_form_model,
-                         const std::vector<ImpactRecord> &closed_form, MPI_Comm communicator,
-                         std::ostream &log)
+  void run_blow_sequence(const RunParameters &parameters, const std::string &parameter_text,
+                         const ClosedFormPenetrationModel &closed_form_model,
+                         const std::vector<ImpactRecord> &closed_form, MPI_Comm communicator, TeeStream &log,
+                         const std::optional<RunCheckpoint> &resume)
   {
     using clock = std::chrono::steady_clock;
     const bool is_root = dealii::Utilities::MPI::this_mpi_process(communicator) == 0;
+    const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(communicator);
     const std::filesystem::path directory(parameters.output.directory);
     const unsigned int n_blows = parameters.impacts.number_of_impacts;
     const auto &sequence = parameters.blow_sequence;
-
-    FiniteElementPenetration model(parameters, communicator);
-    log << "Finite-element model (axisymmetric, explicit dynamics, " << model.n_cells() << " soil cells, "
-        << dealii::Utilities::MPI::n_mpi_processes(communicator) << " MPI rank(s))" << std::endl;
-    log << "  the guide rod (radius " << parameters.soil_domain.guide_rod_radius * 1e3
-        << " mm) hides the lowest " << nose_height_hidden_by_guide_rod(parameters) * 1e3
-        << " mm of the nose from the soil" << std::endl;
-    warn_about_nearly_incompressible_soil(log, parameters, model.stable_time_step());
+    const RemeshingParameters &remeshing = sequence.remeshing;
 
     std::vector<BlowRecord> records;
     std::vector<RemeshRecord> remeshes;
-    const RemeshingParameters &remeshing = sequence.remeshing;
+    unsigned int frame = 0;
+    unsigned int checkpoint_number = 0;
+    std::unique_ptr<FiniteElementPenetration> model;
+    if (resume)
+      {
+        model = std::make_unique<FiniteElementPenetration>(parameters, communicator, resume->directory);
+        const BlowSequenceProgress &progress = resume->progress;
+        records = progress.records;
+        remeshes = progress.remeshes;
+        frame = progress.frames_written;
+        checkpoint_number = resume->number;
+        log << "Finite-element model resumed from " << resume->directory.string() << " (after blow "
+            << records.back().blow << (progress.stage == CheckpointStage::after_remesh ? " and its remesh" : "")
+            << "; " << model->n_cells() << " soil cells, " << n_ranks << " MPI rank(s))" << std::endl;
+      }
+    else
+      {
+        model = std::make_unique<FiniteElementPenetration>(parameters, communicator);
+        log << "Finite-element model (axisymmetric, explicit dynamics, " << model->n_cells() << " soil cells, "
+            << n_ranks << " MPI rank(s))" << std::endl;
+        log << "  the guide rod (radius " << parameters.soil_domain.guide_rod_radius * 1e3
+            << " mm) hides the lowest " << nose_height_hidden_by_guide_rod(parameters) * 1e3
+            << " mm of the nose from the soil" << std::endl;
+        warn_about_nearly_incompressible_soil(log, parameters, model->stable_time_step());
+        // Not the curve or the checkpoints of an earlier run in the same directory.
+        if (is_root)
+          {
+            std::filesystem::remove(directory / "closed_form_from_fe_start.csv");
+            std::filesystem::remove(directory / "remeshing.csv");
+            std::filesystem::remove_all(directory / "checkpoints");
+          }
+      }
+
     // The closed-form curve from the FE settled depth, once blow 0 is done.
     std::vector<ImpactRecord> closed_form_from_fe_start;
-    // Not the curve of an earlier run in the same directory.
-    if (is_root)
-      {
-        std::filesystem::remove(directory / "closed_form_from_fe_start.csv");
-        std::filesystem::remove(directory / "remeshing.csv");
-      }
-    unsigned int frame = 0;
+    const auto start_closed_form_from_fe_settling = [&] {
+      closed_form_from_fe_start = closed_form_from_finite_element_start(
+          closed_form_model, records.front(), parameters.impacts.impact_energy, n_blows);
+      if (is_root)
+        write_impact_sequence_csv((directory / "closed_form_from_fe_start.csv").string(), closed_form_from_fe_start);
+    };
     std::string plot_message;
     const auto write_results = [&] {
       if (!is_root)
@@ -116,43 +161,91 @@ namespace penetrator::impact
       // The zone's plot needs a frame, the first written at the end of blow 0.
       if (!records.empty())
         plot_message += "\n  " + write_plastic_zone_outputs(parameters, records);
+      if (!remeshes.empty())
+        write_remeshing_csv((directory / "remeshing.csv").string(), remeshes);
+    };
+
+    solver::CheckpointWriter checkpoints(directory, communicator);
+    const auto write_checkpoint = [&](const CheckpointStage stage) {
+      const auto checkpoint_start = clock::now();
+      RunCheckpoint checkpoint;
+      checkpoint.number = ++checkpoint_number;
+      checkpoint.directory = checkpoints.begin(checkpoint.number);
+      model->save_checkpoint(checkpoint.directory);
+      kill_if_asked_to(checkpoint.number);
+      std::string failure;
+      if (is_root)
+        try
+          {
+            checkpoint.parameter_text = parameter_text;
+            checkpoint.n_ranks = n_ranks;
+            checkpoint.progress = {records, remeshes, frame, stage, log.copy()};
+            write_run_checkpoint_files(checkpoint);
+          }
+        catch (const std::exception &error)
+          {
+            failure = error.what();
+          }
+      failure = dealii::Utilities::MPI::broadcast(communicator, failure, 0);
+      if (!failure.empty())
+        throw std::runtime_error("writing checkpoint " + std::to_string(checkpoint.number) + " failed: " + failure);
+      checkpoints.commit();
+      const double seconds = std::chrono::duration<double>(clock::now() - checkpoint_start).count();
+      const std::filesystem::path written = solver::checkpoint_path(directory, checkpoint.number);
+      if (is_root)
+        {
+          std::ostringstream line;
+          line << "  checkpoint " << checkpoint.number << " (after blow " << records.back().blow
+               << (stage == CheckpointStage::after_remesh ? " and its remesh" : "") << "): " << std::fixed
+               << std::setprecision(2) << directory_size(written) / 1e6 << " MB in " << seconds << " s, "
+               << written.string();
+          log << line.str() << std::endl;
+        }
+    };
+    const auto remesh_if_due = [&](const unsigned int blow) {
+      if (blow < n_blows &&
+          remeshing.due_after(blow, records.back().min_scaled_jacobian, records.back().max_aspect_ratio))
+        {
+          remeshes.push_back(model->remesh(blow));
+          report_remesh(log, remeshes.back());
+          if (is_root)
+            write_remeshing_csv((directory / "remeshing.csv").string(), remeshes);
+          write_checkpoint(CheckpointStage::after_remesh);
+        }
     };
 
     const auto start = clock::now();
-    unsigned int blow = 0;
+    const unsigned int first_blow = records.empty() ? 0 : records.back().blow + 1;
+    unsigned int blow = first_blow;
     try
       {
+        if (resume)
+          {
+            start_closed_form_from_fe_settling();
+            // The tables as the checkpoint has them: rows an interrupted run wrote after it are not kept.
+            write_results();
+            if (resume->progress.stage == CheckpointStage::after_blow)
+              remesh_if_due(records.back().blow);
+          }
         for (; blow <= n_blows; ++blow)
           {
             const auto blow_start = clock::now();
             const auto sub_blow_frame = [&](const double time_in_blow) {
-              model.write_frame(frame++, blow - 1.0 + time_in_blow / sequence.maximum_blow_duration);
+              model->write_frame(frame++, blow - 1.0 + time_in_blow / sequence.maximum_blow_duration);
             };
-            records.push_back(blow == 0 ? model.settle() : model.strike(blow, sub_blow_frame));
+            records.push_back(blow == 0 ? model->settle() : model->strike(blow, sub_blow_frame));
             if (blow == 0)
-              {
-                closed_form_from_fe_start = closed_form_from_finite_element_start(
-                    closed_form_model, records.front(), parameters.impacts.impact_energy, n_blows);
-                if (is_root)
-                  write_impact_sequence_csv((directory / "closed_form_from_fe_start.csv").string(),
-                                            closed_form_from_fe_start);
-              }
-            model.write_frame(frame++, blow);
+              start_closed_form_from_fe_settling();
+            model->write_frame(frame++, blow);
             write_results();
 
             const double wall = std::chrono::duration<double>(clock::now() - blow_start).count();
             const double elapsed = std::chrono::duration<double>(clock::now() - start).count();
-            const double seconds_left = blow > 0 ? elapsed / (blow + 1) * (n_blows - blow) : 0.0;
+            const double seconds_left = blow > 0 ? elapsed / (blow - first_blow + 1) * (n_blows - blow) : 0.0;
             report_blow(log, records.back(), n_blows, parameters.impacts.impact_energy, wall, seconds_left);
 
-            if (blow < n_blows && remeshing.due_after(blow, records.back().min_scaled_jacobian,
-                                                      records.back().max_aspect_ratio))
-              {
-                remeshes.push_back(model.remesh(blow));
-                report_remesh(log, remeshes.back());
-                if (is_root)
-                  write_remeshing_csv((directory / "remeshing.csv").string(), remeshes);
-              }
+            write_checkpoint(CheckpointStage::after_blow);
+            remesh_if_due(blow);
           }
       }
     catch (const std::exception &error)

@@ -1,10 +1,13 @@
 #pragma once
 
 #include "impact/closed_form_model.h"
+#include "impact/run_checkpoint.h"
 #include "impact/run_parameters.h"
+#include "impact/tee_stream.h"
 
 #include <mpi.h>
-#include <ostream>
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace penetrator::impact
@@ -22,13 +25,26 @@ namespace penetrator::impact
    * only rank 0 writes to, with a warning when Soil/Poisson's ratio is so
    * close to 1/2 that the stable time step becomes small.
    *
+   * After every blow, and after every remesh, a checkpoint goes into
+   * Output directory/checkpoints/NNNN (the last two are kept): the model
+   * (FiniteElementPenetration::save_checkpoint()), @p parameter_text (the
+   * run's complete parameter file), the rank count, the blows and remeshes
+   * done and the log so far; its size and the time to write it are logged.
+   * A run started afresh removes the checkpoints of an earlier run in the
+   * directory. With @p resume (a checkpoint of this run, read by
+   * read_last_run_checkpoint(), on as many ranks) the run goes on from it
+   * and ends exactly as the uninterrupted run would: the remesh due after
+   * its blow if it was not done yet, then the next blows, the tables, plot
+   * and ParaView series continued without duplicate frames.
+   *
    * An error during a blow (a blow that does not come to rest, an inverted
    * element) is rethrown, naming the blow, after the blows done are written.
    * Collective over @p communicator.
    */
-  void run_blow_sequence(const RunParameters &parameters, const ClosedFormPenetrationModel &closed_form_model,
-                         const std::vector<ImpactRecord> &closed_form, MPI_Comm communicator,
-                         std::ostream &log);
+  void run_blow_sequence(const RunParameters &parameters, const std::string &parameter_text,
+                         const ClosedFormPenetrationModel &closed_form_model,
+                         const std::vector<ImpactRecord> &closed_form, MPI_Comm communicator, TeeStream &log,
+                         const std::optional<RunCheckpoint> &resume = std::nullopt);
 
   /**
    * Poisson's ratio above which run_blow_sequence warns: the P-wave modulus

@@ -6,6 +6,7 @@ namespace penetrator::impact
   {
     return "usage: penetrator [--print-parameters] [--output-directory DIR] FILE.prm\n"
            "       penetrator --calibrate RUN_DIR [FILE.prm]\n"
+           "       penetrator --resume RUN_DIR [FILE.prm]\n"
            "  --print-parameters      write a complete, commented parameter file with the defaults to\n"
            "                          standard output and exit\n"
            "  --output-directory DIR  write the results into DIR (overrides Output/Output directory)\n"
@@ -13,6 +14,10 @@ namespace penetrator::impact
            "                          curve RUN_DIR/depth_vs_impact.csv, with the run's parameters from\n"
            "                          FILE.prm or else RUN_DIR/run.log; writes RUN_DIR/calibration.csv,\n"
            "                          RUN_DIR/calibrated_curve.csv and its plot\n"
+           "  --resume RUN_DIR        continue the interrupted blow sequence in RUN_DIR from its last\n"
+           "                          checkpoint (RUN_DIR/checkpoints), on as many MPI ranks as it ran on,\n"
+           "                          with its own parameters; a FILE.prm given is checked against them\n"
+           "                          and may change only Impacts/Number of impacts and Output/Plot format\n"
            "  FILE.prm                the run's parameter file (deal.II ParameterHandler format)\n";
   }
 
@@ -36,6 +41,12 @@ namespace penetrator::impact
               throw CommandLineError("--calibrate needs the directory of a finite-element run");
             options.calibration_directory = argv[++i];
           }
+        else if (argument == "--resume")
+          {
+            if (i + 1 >= argc)
+              throw CommandLineError("--resume needs the directory of an interrupted run");
+            options.resume_directory = argv[++i];
+          }
         else if (argument.rfind("--", 0) == 0)
           throw CommandLineError("unknown option '" + argument + "'");
         else if (!options.parameter_file.empty())
@@ -48,7 +59,14 @@ namespace penetrator::impact
       throw CommandLineError("--output-directory cannot be combined with --calibrate, which writes into the "
                              "run directory '" +
                              *options.calibration_directory + "'");
-    if (!options.print_parameters && !options.calibration_directory && options.parameter_file.empty())
+    if (options.resume_directory && options.output_directory)
+      throw CommandLineError("--output-directory cannot be combined with --resume, which goes on writing into the "
+                             "run directory '" +
+                             *options.resume_directory + "'");
+    if (options.resume_directory && options.calibration_directory)
+      throw CommandLineError("--calibrate and --resume cannot be combined: calibrate a run once it has finished");
+    if (!options.print_parameters && !options.calibration_directory && !options.resume_directory &&
+        options.parameter_file.empty())
       throw CommandLineError("no parameter file given");
     return options;
   }

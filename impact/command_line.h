@@ -13,7 +13,10 @@ namespace penetrator::impact
     std::optional<std::string> output_directory; ///< overrides Output/Output directory
     /// With --calibrate RUN_DIR: the finished run to calibrate the closed form to, instead of a run.
     std::optional<std::string> calibration_directory;
-    std::string parameter_file; ///< with --calibrate optional: empty reads RUN_DIR/run.log
+    /// With --resume RUN_DIR: the interrupted run to continue from its last checkpoint.
+    std::optional<std::string> resume_directory;
+    /// With --calibrate optional (empty reads RUN_DIR/run.log); with --resume optional (checked against the run's).
+    std::string parameter_file;
   };
 
   /** A command line that cannot be understood; the usage text should follow the message. */
@@ -27,12 +30,12 @@ namespace penetrator::impact
   std::string command_line_usage();
 
   /**
-   * Parses `penetrator [--print-parameters] [--output-directory DIR] FILE.prm`
-   * or `penetrator --calibrate RUN_DIR [FILE.prm]`.
-   * Throws CommandLineError for an unknown option, a missing option
-   * value, --output-directory with --calibrate (the calibration writes
-   * into RUN_DIR) or a missing parameter file (not needed with
-   * --print-parameters or --calibrate).
+   * Parses `penetrator [--print-parameters] [--output-directory DIR] FILE.prm`,
+   * `penetrator --calibrate RUN_DIR [FILE.prm]` or `penetrator --resume RUN_DIR
+   * [FILE.prm]`. Throws CommandLineError for an unknown option, a missing
+   * option value, --output-directory with --calibrate or --resume (both
+   * write into RUN_DIR), --calibrate with --resume, or a missing parameter
+   * file (not needed with --print-parameters, --calibrate or --resume).
    */
   CommandLineOptions parse_command_line(int argc, const char *const *argv);
 } // namespace penetrator::impact

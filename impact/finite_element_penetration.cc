@@ -20,19 +20,16 @@
 
 namespace penetrator::impact
 {
-  FiniteElementPenetration::Implementation::Implementation(const RunParameters &run, MPI_Comm comm)
+  FiniteElementPenetration::Implementation::Implementation(const RunParameters &run, MPI_Comm comm,
+                                                           geometry::SoilMesh<2> mesh)
       : parameters(run)
       , communicator(comm)
+      , soil_mesh(std::move(mesh))
       , triangulation(std::make_unique<dealii::parallel::distributed::Triangulation<2>>(comm))
       , weight_gravity(run.impacts.include_weight ? run.gravity : 0.0)
   {
     const double shell_radius = parameters.penetrator.shell_radius;
-    const geometry::SoilMesh<2> mesh = geometry::generate_on_root_and_broadcast<2>(
-        [&] {
-          return geometry::mesh_axisymmetric_soil(parameters.soil_domain, parameters.mesh, shell_radius);
-        },
-        communicator);
-    geometry::create_triangulation(mesh, *triangulation);
+    geometry::create_triangulation(soil_mesh, *triangulation);
 
     const geometry::PenetratorShape shape(shell_radius, parameters.penetrator.caliber_radius_head,
                                           parameters.penetrator.total_length);
@@ -249,7 +246,14 @@ namespace penetrator::impact
   }
 
   FiniteElementPenetration::FiniteElementPenetration(const RunParameters &parameters, MPI_Comm communicator)
-      : impl(std::make_unique<Implementation>(parameters, communicator))
+      : impl(std::make_unique<Implementation>(
+            parameters, communicator, geometry::generate_on_root_and_broadcast<2>(
+                                          [&] {
+                                            return geometry::mesh_axisymmetric_soil(
+                                                parameters.soil_domain, parameters.mesh,
+                                                parameters.penetrator.shell_radius);
+                                          },
+                                          communicator)))
   {
   }
 

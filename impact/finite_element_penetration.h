@@ -3,6 +3,7 @@
 #include "impact/blow_sequence_parameters.h"
 #include "impact/run_parameters.h"
 
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <mpi.h>
@@ -142,6 +143,17 @@ namespace penetrator::impact
   {
   public:
     FiniteElementPenetration(const RunParameters &parameters, MPI_Comm communicator);
+    /**
+     * The model as the checkpoint directory @p checkpoint holds it
+     * (save_checkpoint()): the soil mesh of the moment, the soil's and the
+     * contact's state, the ParaView and plastic-zone series, so that it goes
+     * on bit for bit like the model that saved it. @p parameters must be
+     * those of that run, and the ranks as many. Throws std::invalid_argument
+     * on every rank alike, naming what does not match, for a missing,
+     * damaged or foreign checkpoint.
+     */
+    FiniteElementPenetration(const RunParameters &parameters, MPI_Comm communicator,
+                             const std::filesystem::path &checkpoint);
     ~FiniteElementPenetration();
     FiniteElementPenetration(const FiniteElementPenetration &) = delete;
     FiniteElementPenetration &operator=(const FiniteElementPenetration &) = delete;
@@ -170,6 +182,15 @@ namespace penetrator::impact
      * go on. Throws std::runtime_error if gmsh cannot mesh the outline.
      */
     RemeshRecord remesh(unsigned int blow);
+
+    /**
+     * Writes the model's state into @p checkpoint, a directory being written
+     * (solver::CheckpointWriter::begin()): every rank its
+     * soil_rank_RRRR.bin (engine and contact), rank 0 soil_model.bin (the
+     * mesh, the far field's offset, the output series). Collective; the
+     * files are closed on return.
+     */
+    void save_checkpoint(const std::filesystem::path &checkpoint) const;
 
     double tip_depth() const;
     /**

@@ -5,6 +5,7 @@
 
 #include "geometry/penetrator_surface_mesh.h"
 #include "geometry/rigid_surface.h"
+#include "geometry/soil_mesh.h"
 #include "impact/finite_element_penetration.h"
 #include "solver/explicit_dynamics.h"
 #include "solver/penetration_energy_audit.h"
@@ -28,7 +29,8 @@ namespace penetrator::impact
 
   struct FiniteElementPenetration::Implementation
   {
-    Implementation(const RunParameters &parameters, MPI_Comm communicator);
+    /// The model on @p soil_mesh (the same on every rank) in geostatic equilibrium, the penetrator at its embedment.
+    Implementation(const RunParameters &parameters, MPI_Comm communicator, geometry::SoilMesh<2> soil_mesh);
 
     EnergyTotals energy_totals() const;
     double kinetic_energy() const;
@@ -50,7 +52,8 @@ namespace penetrator::impact
 
     RunParameters parameters;
     MPI_Comm communicator;
-    /// The soil's mesh, replaced by each remesh.
+    /// The soil's coarse mesh as gmsh made it and its triangulation, replaced by each remesh.
+    geometry::SoilMesh<2> soil_mesh;
     std::unique_ptr<dealii::parallel::distributed::Triangulation<2>> triangulation;
     geometry::PenetratorBoundaryMesh<2> penetrator_mesh;
     std::unique_ptr<geometry::RigidSurface<2>> surface;

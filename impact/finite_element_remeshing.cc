@@ -90,6 +90,7 @@ namespace penetrator::impact
     m.contact.reset();
     m.soil = std::move(soil);
     m.triangulation = std::move(triangulation);
+    m.soil_mesh = mesh;
     m.bottom_displacement_offset += bottom_displacement;
     // The soil in contact already lies inside the penetrator by its penalty
     // penetration, and the new boundary's nodes between the old ones on the

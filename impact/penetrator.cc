@@ -7,6 +7,8 @@
 #include "impact/command_line.h"
 #include "impact/parameter_file.h"
 #include "impact/resistance_curve_run.h"
+#include "impact/resume_parameters.h"
+#include "impact/run_checkpoint.h"
 #include "impact/run_parameters.h"
 #include "impact/tee_stream.h"
 #include "solver/atomic_file.h"
@@ -15,6 +17,7 @@
 #include <deal.II/base/parameter_handler.h>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <system_error>
 
@@ -53,6 +56,83 @@ namespace
         });
   }
 
+  /// What @p use(entry name) returns, called inside the subsections of @p name, "Subsection/.../Entry", of @p prm.
+  template <typename Use>
+  std::string in_subsections_of(dealii::ParameterHandler &prm, const std::string &name, Use &&use)
+  {
+    std::size_t begin = 0, slash;
+    unsigned int depth = 0;
+    for (; (slash = name.find('/', begin)) != std::string::npos; begin = slash + 1, ++depth)
+      prm.enter_subsection(name.substr(begin, slash - begin));
+    const std::string result = use(name.substr(begin));
+    for (; depth > 0; --depth)
+      prm.leave_subsection();
+    return result;
+  }
+
+  void set_entry(dealii::ParameterHandler &prm, const std::string &name, const std::string &value)
+  {
+    in_subsections_of(prm, name, [&](const std::string &entry) {
+      prm.set(entry, value);
+      return value;
+    });
+  }
+
+  std::string get_entry(dealii::ParameterHandler &prm, const std::string &name)
+  {
+    return in_subsections_of(prm, name, [&](const std::string &entry) { return prm.get(entry); });
+  }
+
+  /**
+   * For --resume: the parameters of the checkpointed run into @p prm, with
+   * what a parameter file given beside it may change (or a refusal naming
+   * every other entry it changes), the output directory the run's own.
+   */
+  impact::RunCheckpoint prepare_resume(const impact::CommandLineOptions &options, dealii::ParameterHandler &prm,
+                                       const MPI_Comm communicator)
+  {
+    const std::string &run_directory = *options.resume_directory;
+    impact::RunCheckpoint checkpoint = impact::read_last_run_checkpoint(run_directory);
+    impact::read_parameter_file(prm, checkpoint.parameter_file().string());
+    if (!options.parameter_file.empty())
+      {
+        dealii::ParameterHandler given;
+        impact::declare_run_parameters(given);
+        impact::read_parameter_file(given, options.parameter_file);
+        const std::vector<std::string> refused = impact::parameter_changes_refused_on_resume(prm, given);
+        if (!refused.empty())
+          {
+            std::string changes, changeable;
+            for (const std::string &change : refused)
+              changes += (changes.empty() ? "" : "; ") + change;
+            for (const std::string &name : impact::parameters_a_resume_may_change())
+              changeable += (changeable.empty() ? "" : ", ") + name;
+            throw std::invalid_argument("cannot resume '" + run_directory + "' with " + options.parameter_file +
+                                        ": it changes " + changes +
+                                        ". A resumed run continues the run it was started as and may change "
+                                        "only " +
+                                        changeable + "; start a new run for other parameters");
+          }
+        for (const std::string &name : impact::parameters_a_resume_may_change())
+          set_entry(prm, name, get_entry(given, name));
+      }
+    set_entry(prm, "Output/Output directory", run_directory);
+
+    const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(communicator);
+    if (checkpoint.n_ranks != n_ranks)
+      throw std::invalid_argument("'" + run_directory + "' ran on " + std::to_string(checkpoint.n_ranks) +
+                                  " MPI rank(s) and cannot be resumed on " + std::to_string(n_ranks) +
+                                  ": each rank's part of the soil is in the checkpoint; resume it with mpirun -np " +
+                                  std::to_string(checkpoint.n_ranks));
+    const unsigned int blows_done = checkpoint.progress.records.back().blow;
+    const unsigned int n_impacts = std::stoul(get_entry(prm, "Impacts/Number of impacts"));
+    if (n_impacts < blows_done)
+      throw std::invalid_argument("Impacts/Number of impacts = " + std::to_string(n_impacts) + " is below the " +
+                                  std::to_string(blows_done) + " blows '" + run_directory +
+                                  "' has done (allowed: " + std::to_string(blows_done) + " or more)");
+    return checkpoint;
+  }
+
   void run(const impact::CommandLineOptions &options, const MPI_Comm communicator)
   {
     const bool is_root = dealii::Utilities::MPI::this_mpi_process(communicator) == 0;
@@ -77,25 +157,47 @@ namespace
         return;
       }
 
-    impact::read_parameter_file(prm, options.parameter_file);
-    if (options.output_directory)
+    std::optional<impact::RunCheckpoint> resume;
+    if (options.resume_directory)
+      resume = prepare_resume(options, prm, communicator);
+    else
       {
-        prm.enter_subsection("Output");
-        prm.set("Output directory", *options.output_directory);
-        prm.leave_subsection();
+        impact::read_parameter_file(prm, options.parameter_file);
+        if (options.output_directory)
+          set_entry(prm, "Output/Output directory", *options.output_directory);
       }
     const impact::RunParameters parameters = impact::parse_run_parameters(prm);
+    if (resume && !(parameters.blow_sequence.run_finite_element_model &&
+                    parameters.blow_sequence.run_mode == impact::BlowSequenceParameters::RunMode::blows))
+      throw std::invalid_argument("only a finite-element blow sequence can be resumed (Blow sequence/Run mode)");
+    std::ostringstream parameter_text;
+    prm.print_parameters(parameter_text,
+                         dealii::ParameterHandler::OutputStyle(dealii::ParameterHandler::ShortPRM |
+                                                               dealii::ParameterHandler::KeepDeclarationOrder));
     // Every rank computes the cheap closed-form model, so that a value it
     // refuses stops every rank before any output.
     const impact::ClosedFormStudy closed_form_study(prm, parameters);
     create_output_directory(parameters.output.directory, communicator);
 
     std::ostringstream discarded;
-    impact::TeeStream log(is_root ? std::cout : discarded);
-    log << "penetrator: parameter file " << options.parameter_file << ", output directory "
-        << parameters.output.directory << "\n";
-    if (is_root)
-      closed_form_study.write(log);
+    impact::TeeStream log(is_root ? std::cout : discarded, resume ? resume->progress.log : std::string());
+    if (resume)
+      {
+        log << "penetrator: resuming " << parameters.output.directory << " from checkpoint " << resume->number
+            << " (blow " << resume->progress.records.back().blow << " of "
+            << parameters.impacts.number_of_impacts << " done)\n";
+        // The closed-form files again, for a resume that changes the number of impacts; the log has them.
+        std::ostringstream logged_before;
+        if (is_root)
+          closed_form_study.write(logged_before);
+      }
+    else
+      {
+        log << "penetrator: parameter file " << options.parameter_file << ", output directory "
+            << parameters.output.directory << "\n";
+        if (is_root)
+          closed_form_study.write(log);
+      }
 
     const std::string &directory = parameters.output.directory;
     if (parameters.blow_sequence.run_finite_element_model)
@@ -106,8 +208,8 @@ namespace
                 impact::BlowSequenceParameters::RunMode::resistance_curve)
               impact::run_resistance_curve(parameters, communicator, log);
             else
-              impact::run_blow_sequence(parameters, closed_form_study.model(),
-                                        closed_form_study.impact_records(), communicator, log);
+              impact::run_blow_sequence(parameters, parameter_text.str(), closed_form_study.model(),
+                                        closed_form_study.impact_records(), communicator, log, resume);
           }
         catch (const std::exception &error)
           {

@@ -3,6 +3,7 @@
 #include <ostream>
 #include <sstream>
 #include <streambuf>
+#include <string>
 
 namespace penetrator::impact
 {
@@ -14,8 +15,10 @@ namespace penetrator::impact
   class TeeStream : public std::ostream
   {
   public:
-    explicit TeeStream(std::ostream &terminal)
+    /// @p earlier: what an interrupted run printed before, the start of the copy (not printed again).
+    explicit TeeStream(std::ostream &terminal, const std::string &earlier = std::string())
         : std::ostream(&buffer_)
+        , copy_(earlier, std::ios_base::out | std::ios_base::ate)
         , buffer_(terminal.rdbuf(), copy_.rdbuf())
     {
     }

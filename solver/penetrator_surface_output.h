@@ -36,6 +36,11 @@ namespace penetrator::solver
     void write(const std::string &directory, const std::string &basename, unsigned int frame,
                double time_value, double tip_height);
 
+    /// The frames listed in the .pvd so far: (time value, file name), for a checkpoint.
+    const std::vector<std::pair<double, std::string>> &written_frames() const { return pvd_records; }
+    /// Continues the series of a checkpointed run: the next write() lists these frames first.
+    void continue_series(std::vector<std::pair<double, std::string>> frames) { pvd_records = std::move(frames); }
+
   private:
     geometry::PenetratorBoundaryMesh<dim> surface;
     MPI_Comm communicator;

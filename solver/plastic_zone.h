@@ -69,6 +69,11 @@ namespace penetrator::solver
     PlasticZoneTable(std::string path, MPI_Comm communicator);
     void add(double blow, const PlasticZone &zone);
 
+    /// The rows so far: (blow, zone), for a checkpoint.
+    const std::vector<std::pair<double, PlasticZone>> &written_rows() const { return rows; }
+    /// Continues the table of a checkpointed run: the next add() writes these rows first.
+    void continue_table(std::vector<std::pair<double, PlasticZone>> previous_rows) { rows = std::move(previous_rows); }
+
   private:
     std::string path;
     MPI_Comm communicator;

@@ -42,3 +42,7 @@ add_gtest(remeshing_run_test SOURCES remeshing_run_test.cc DEPENDS GTest::gtest_
   LABELS integration TIMEOUT 900)
 use_penetrator_executable(remeshing_run_test)
 target_compile_definitions(remeshing_run_test PRIVATE MPIEXEC_EXECUTABLE="${MPIEXEC_EXECUTABLE}")
+
+add_gtest(resume_run_test SOURCES resume_run_test.cc DEPENDS GTest::gtest_main LABELS integration TIMEOUT 900)
+use_penetrator_executable(resume_run_test)
+target_compile_definitions(resume_run_test PRIVATE MPIEXEC_EXECUTABLE="${MPIEXEC_EXECUTABLE}")
