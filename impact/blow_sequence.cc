@@ -223,9 +223,15 @@ namespace penetrator::impact
           {
             start_closed_form_from_fe_settling();
             // The tables as the checkpoint has them: rows an interrupted run wrote after it are not kept.
+            if (is_root && remeshes.empty())
+              std::filesystem::remove(directory / "remeshing.csv");
             write_results();
             if (resume->progress.stage == CheckpointStage::after_blow)
-              remesh_if_due(records.back().blow);
+              {
+                blow = records.back().blow; // a failing remesh follows this blow
+                remesh_if_due(blow);
+                blow = first_blow;
+              }
           }
         for (; blow <= n_blows; ++blow)
           {

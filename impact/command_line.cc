@@ -17,7 +17,8 @@ namespace penetrator::impact
            "  --resume RUN_DIR        continue the interrupted blow sequence in RUN_DIR from its last\n"
            "                          checkpoint (RUN_DIR/checkpoints), on as many MPI ranks as it ran on,\n"
            "                          with its own parameters; a FILE.prm given is checked against them\n"
-           "                          and may change only Impacts/Number of impacts and Output/Plot format\n"
+           "                          and may change only Impacts/Number of impacts (upwards) and\n"
+           "                          Output/Plot format\n"
            "  FILE.prm                the run's parameter file (deal.II ParameterHandler format)\n";
   }
 

@@ -135,9 +135,13 @@ namespace penetrator::impact
     impl->penetrator_output->continue_series(std::move(shared.penetrator_frames));
     impl->plastic_zone_table->continue_table(std::move(shared.plastic_zone_rows));
 
-    // Both loads are collective and refuse on every rank alike; a file that
-    // cannot be opened gives an empty stream, which they refuse as truncated.
     std::ifstream in(rank_file(checkpoint, communicator), std::ios::binary);
+    const std::string failure = in ? std::string() : "cannot open " + rank_file(checkpoint, communicator).string();
+    for (const std::string &message : dealii::Utilities::MPI::all_gather(communicator, failure))
+      if (!message.empty())
+        throw std::invalid_argument("cannot resume the finite-element model from " + checkpoint.string() + ": " +
+                                    message);
+    // Both loads are collective and refuse on every rank alike.
     impl->soil->load_state(in);
     impl->contact->load_state(in);
   }

@@ -89,11 +89,29 @@ namespace
    * every other entry it changes), the output directory the run's own.
    */
   impact::RunCheckpoint prepare_resume(const impact::CommandLineOptions &options, dealii::ParameterHandler &prm,
-                                       const MPI_Comm communicator)
+                                       const MPI_Comm communicator, bool &extends_the_run)
   {
     const std::string &run_directory = *options.resume_directory;
-    impact::RunCheckpoint checkpoint = impact::read_last_run_checkpoint(run_directory);
+    // Every rank reads the checkpoint; a failure on any rank stops all alike, and all must have found the same.
+    impact::RunCheckpoint checkpoint;
+    std::string failure;
+    try
+      {
+        checkpoint = impact::read_last_run_checkpoint(run_directory);
+      }
+    catch (const std::exception &error)
+      {
+        failure = error.what();
+      }
+    for (const std::string &message : dealii::Utilities::MPI::all_gather(communicator, failure))
+      if (!message.empty())
+        throw std::invalid_argument(message);
+    if (dealii::Utilities::MPI::min(checkpoint.number, communicator) !=
+        dealii::Utilities::MPI::max(checkpoint.number, communicator))
+      throw std::invalid_argument("the MPI ranks see different newest checkpoints in '" + run_directory +
+                                  "': the run directory must be the same shared directory on every rank");
     impact::read_parameter_file(prm, checkpoint.parameter_file().string());
+    const unsigned int checkpointed_impacts = std::stoul(get_entry(prm, "Impacts/Number of impacts"));
     if (!options.parameter_file.empty())
       {
         dealii::ParameterHandler given;
@@ -124,12 +142,14 @@ namespace
                                   " MPI rank(s) and cannot be resumed on " + std::to_string(n_ranks) +
                                   ": each rank's part of the soil is in the checkpoint; resume it with mpirun -np " +
                                   std::to_string(checkpoint.n_ranks));
-    const unsigned int blows_done = checkpoint.progress.records.back().blow;
+    // Fewer blows than the run was started for would leave the frames written after the checkpoint listed.
     const unsigned int n_impacts = std::stoul(get_entry(prm, "Impacts/Number of impacts"));
-    if (n_impacts < blows_done)
-      throw std::invalid_argument("Impacts/Number of impacts = " + std::to_string(n_impacts) + " is below the " +
-                                  std::to_string(blows_done) + " blows '" + run_directory +
-                                  "' has done (allowed: " + std::to_string(blows_done) + " or more)");
+    if (n_impacts < checkpointed_impacts)
+      throw std::invalid_argument("Impacts/Number of impacts = " + std::to_string(n_impacts) + " in " +
+                                  options.parameter_file + " is below the " + std::to_string(checkpointed_impacts) +
+                                  " of the run in '" + run_directory + "' (allowed: " +
+                                  std::to_string(checkpointed_impacts) + " or more: a resume can only extend a run)");
+    extends_the_run = n_impacts > checkpointed_impacts;
     return checkpoint;
   }
 
@@ -158,8 +178,9 @@ namespace
       }
 
     std::optional<impact::RunCheckpoint> resume;
+    bool resume_extends_the_run = false;
     if (options.resume_directory)
-      resume = prepare_resume(options, prm, communicator);
+      resume = prepare_resume(options, prm, communicator, resume_extends_the_run);
     else
       {
         impact::read_parameter_file(prm, options.parameter_file);
@@ -186,10 +207,10 @@ namespace
         log << "penetrator: resuming " << parameters.output.directory << " from checkpoint " << resume->number
             << " (blow " << resume->progress.records.back().blow << " of "
             << parameters.impacts.number_of_impacts << " done)\n";
-        // The closed-form files again, for a resume that changes the number of impacts; the log has them.
+        // The closed-form files again, and in the log if the resume extends the run to more impacts.
         std::ostringstream logged_before;
         if (is_root)
-          closed_form_study.write(logged_before);
+          closed_form_study.write(resume_extends_the_run ? static_cast<std::ostream &>(log) : logged_before);
       }
     else
       {

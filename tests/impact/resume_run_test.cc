@@ -5,8 +5,9 @@
 // count; the comparison is byte for byte on the tables and the ParaView
 // series (less the writer's timestamp line and remeshing.csv's wall time),
 // so a lost, repeated or changed blow or frame shows.
-// - inside a blow: killed from outside a moment after checkpoint 3 (blow 2)
-//   is on disk, while blow 3 runs;
+// - inside a blow: killed from outside 0.3 s after checkpoint 3 (blow 2) is
+//   on disk, in blow 3 (a blow takes over a second; the test requires only
+//   that blow 4 has not ended);
 // - while writing a checkpoint: PENETRATOR_KILL_DURING_CHECKPOINT=3 kills
 //   the run halfway through checkpoint 3 (the model's files written, the
 //   run's not), leaving checkpoints/0003.partial;
@@ -46,11 +47,19 @@ namespace
   std::map<std::string, std::string> results(const fs::path &run)
   {
     std::map<std::string, std::string> files;
-    for (const std::string name : {"depth_vs_impact.csv", "comparison.csv", "closed_form_from_fe_start.csv",
-                                   "plastic_zone_solver.csv", "solution.pvd", "penetrator.pvd", "solution.xdmf"})
+    // solution_energy.csv: the engine's running energy totals at every frame, which the per-blow
+    // differences of depth_vs_impact.csv would not show.
+    std::vector<std::string> names = {"depth_vs_impact.csv",     "comparison.csv", "closed_form_from_fe_start.csv",
+                                      "plastic_zone_solver.csv", "solution.pvd",   "penetrator.pvd",
+                                      "solution.xdmf",           "solution_energy.csv"};
+    // The frames' data: soil (every rank's piece) and penetrator.
+    for (const auto &entry : fs::directory_iterator(run))
+      if (entry.path().extension() == ".vtu")
+        names.push_back(entry.path().filename().string());
+    for (const std::string &name : names)
       {
-        // deal.II's .pvd header carries the time of writing.
-        static const std::regex timestamp("#This file was generated[^\n]*\n");
+        // deal.II's headers carry the time of writing.
+        static const std::regex timestamp("[^\n]*This file was generated[^\n]*\n");
         files[name] = std::regex_replace(read(run / name), timestamp, "");
       }
     if (fs::exists(run / "remeshing.csv"))
@@ -68,6 +77,7 @@ namespace
     for (const auto &[name, content] : expected)
       {
         ASSERT_FALSE(content.empty()) << name << " of the uninterrupted run is empty";
+        ASSERT_EQ(actual.count(name), 1u) << "the resumed run has no " << name;
         EXPECT_TRUE(actual.at(name) == content) << name << " of the resumed run differs:\n"
                                                 << actual.at(name) << "\nexpected:\n"
                                                 << content;
@@ -139,8 +149,10 @@ TEST_F(ResumedRun, KilledInsideABlowEndsAsTheUninterruptedRun)
   // run.log holds the killed run's log up to its checkpoint and the resumed run's, each blow once.
   const std::string log = read(scratch / "killed" / "run.log");
   for (const std::string blow : {"blow 1 of 4:", "blow 2 of 4:", "blow 3 of 4:", "blow 4 of 4:"})
-    EXPECT_EQ(log.find(blow), log.rfind(blow)) << blow << " is logged twice:\n" << log;
-  EXPECT_NE(log.find("blow 1 of 4"), std::string::npos) << log;
+    {
+      EXPECT_NE(log.find(blow), std::string::npos) << blow << " is not logged:\n" << log;
+      EXPECT_EQ(log.find(blow), log.rfind(blow)) << blow << " is logged twice:\n" << log;
+    }
 }
 
 TEST_F(ResumedRun, KilledWhileWritingACheckpointEndsAsTheUninterruptedRun)
@@ -213,9 +225,15 @@ TEST_F(ResumedRun, RefusesChangedPhysicsAndAnotherRankCountAndMayExtendTheRun)
   const fs::path extended = write_case(two_blows, "extended");
   const RunResult resumed = resume("short", "", "'" + extended.string() + "'");
   ASSERT_EQ(resumed.exit_status, 0) << resumed.standard_error;
-  const auto expected = results(scratch / "two_blows"), actual = results(scratch / "short");
-  EXPECT_TRUE(actual.at("depth_vs_impact.csv") == expected.at("depth_vs_impact.csv"))
-      << actual.at("depth_vs_impact.csv");
+  expect_same_results(scratch / "short", scratch / "two_blows");
+
+  // Fewer blows than the run was started for: refused, naming the entry and the allowed range.
+  const fs::path fewer = write_case("subsection Impacts\nset Number of impacts = 1\nend\n", "fewer");
+  const RunResult shortened = resume("short", "", "'" + fewer.string() + "'");
+  EXPECT_EQ(shortened.exit_status, 1);
+  EXPECT_NE(shortened.standard_error.find("Impacts/Number of impacts = 1"), std::string::npos)
+      << shortened.standard_error;
+  EXPECT_NE(shortened.standard_error.find("(allowed: 2 or more"), std::string::npos) << shortened.standard_error;
 
   const RunResult elsewhere = run("--resume '" + (scratch / "short").string() + "' --output-directory elsewhere");
   EXPECT_EQ(elsewhere.exit_status, 1);
