@@ -16,6 +16,7 @@ add_project_library(geometry
     gmsh_session.cc
     parameter_check.cc
     penetrator_surface_mesh.cc
+    revolved_surface.cc
     rigid_surface.cc
     soil_domain.cc
     soil_mesh.cc

@@ -167,6 +167,7 @@ namespace penetrator::geometry
     std::vector<std::array<Tensor<1, dim>, 3>> edge_normals;
     dealii::RTree<std::pair<dealii::BoundingBox<dim>, unsigned int>> tree;
     double length_scale = 0.0;
+    std::pair<Point<dim>, Point<dim>> extent;
   };
 
   template <>
@@ -244,8 +245,9 @@ namespace penetrator::geometry
           corners.push_back(mesh.vertices[v]);
         boxes.emplace_back(dealii::BoundingBox<dim>(corners), e);
       }
-    dealii::BoundingBox<dim> whole(mesh.vertices);
-    length_scale = whole.get_boundary_points().first.distance(whole.get_boundary_points().second);
+    const dealii::BoundingBox<dim> whole(mesh.vertices);
+    extent = whole.get_boundary_points();
+    length_scale = extent.first.distance(extent.second);
     tree = dealii::pack_rtree(boxes);
     compute_pseudo_normals();
   }
@@ -309,6 +311,21 @@ namespace penetrator::geometry
   const PenetratorBoundaryMesh<dim> &RigidSurface<dim>::mesh() const
   {
     return implementation_->mesh;
+  }
+
+  template <int dim>
+  std::pair<Point<dim>, Point<dim>> RigidSurface<dim>::bounding_box() const
+  {
+    return implementation_->extent;
+  }
+
+  template <int dim>
+  const PenetratorBoundaryMesh<2> *RigidSurface<dim>::meridian() const
+  {
+    if constexpr (dim == 2)
+      return &implementation_->mesh;
+    else
+      return nullptr;
   }
 
   namespace

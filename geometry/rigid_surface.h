@@ -1,6 +1,7 @@
 #pragma once
 
 #include "geometry/penetrator_surface_mesh.h"
+#include "geometry/rigid_surface_query.h"
 
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
@@ -8,22 +9,6 @@
 
 namespace penetrator::geometry
 {
-  /** The answer of a rigid-surface query for one soil point. */
-  template <int dim>
-  struct SurfaceProjection
-  {
-    /** > 0 outside the penetrator (in the soil), < 0 inside it, in m. */
-    double signed_distance;
-    /**
-     * Unit normal of the surface at the closest point, pointing out of the
-     * penetrator: the gradient of the signed distance.
-     */
-    dealii::Tensor<1, dim> outward_normal;
-    /** Closest point of the meshed surface, in the soil frame. */
-    dealii::Point<dim> closest_point;
-    PenetratorPart part;
-  };
-
   /**
    * Signed distance, outward normal and closest point of the meshed
    * penetrator boundary, for points of the soil.
@@ -44,7 +29,7 @@ namespace penetrator::geometry
    * object concurrently.
    */
   template <int dim>
-  class RigidSurface
+  class RigidSurface : public RigidSurfaceQuery<dim>
   {
   public:
     explicit RigidSurface(PenetratorBoundaryMesh<dim> mesh);
@@ -53,7 +38,7 @@ namespace penetrator::geometry
     RigidSurface &operator=(RigidSurface &&) noexcept;
 
     /** @param tip_height Axial coordinate of the tip in the soil frame, in m. */
-    SurfaceProjection<dim> project(const dealii::Point<dim> &point, double tip_height) const;
+    SurfaceProjection<dim> project(const dealii::Point<dim> &point, double tip_height) const override;
 
     /**
      * The same answer by visiting every element: the independent
@@ -63,6 +48,10 @@ namespace penetrator::geometry
                                                         double tip_height) const;
 
     const PenetratorBoundaryMesh<dim> &mesh() const;
+
+    std::pair<dealii::Point<dim>, dealii::Point<dim>> bounding_box() const override;
+    /** dim = 2: the mesh itself; dim = 3: nullptr (a triangulation need not be a surface of revolution). */
+    const PenetratorBoundaryMesh<2> *meridian() const override;
 
   private:
     struct Implementation;
