@@ -2,7 +2,7 @@
 
 #include "geometry/axial_clearance.h"
 #include "geometry/parameter_check.h"
-#include "geometry/rigid_surface.h"
+#include "geometry/rigid_surface_query.h"
 
 #include <algorithm>
 #include <array>
@@ -12,6 +12,7 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 namespace penetrator::solver
 {
@@ -51,7 +52,7 @@ namespace penetrator::solver
   struct PenetratorContact<dim>::Implementation
   {
     Implementation(ExplicitDynamics<dim> &engine, MPI_Comm communicator,
-                   const geometry::RigidSurface<dim> &surface, double guide_rod_radius,
+                   const geometry::RigidSurfaceQuery<dim> &surface, double guide_rod_radius,
                    const ContactParameters &parameters, double interface_friction_angle,
                    double cfl_safety_factor, const RigidBody<dim> &body,
                    const RigidBodyState<dim> &initial_state);
@@ -88,7 +89,7 @@ namespace penetrator::solver
 
     ExplicitDynamics<dim> &engine;
     MPI_Comm communicator;
-    const geometry::RigidSurface<dim> &surface;
+    const geometry::RigidSurfaceQuery<dim> &surface;
     double guide_rod_radius;
     ContactParameters parameters;
     double friction_coefficient;
@@ -149,7 +150,7 @@ namespace penetrator::solver
 
   template <int dim>
   PenetratorContact<dim>::Implementation::Implementation(
-      ExplicitDynamics<dim> &engine, MPI_Comm communicator, const geometry::RigidSurface<dim> &surface,
+      ExplicitDynamics<dim> &engine, MPI_Comm communicator, const geometry::RigidSurfaceQuery<dim> &surface,
       const double guide_rod_radius, const ContactParameters &parameters,
       const double interface_friction_angle, const double cfl_safety_factor, const RigidBody<dim> &body,
       const RigidBodyState<dim> &initial_state)
@@ -183,16 +184,7 @@ namespace penetrator::solver
         throw std::invalid_argument("the rigid body's initial velocity and acceleration must vanish in its "
                                     "held directions");
 
-    const auto &vertices = surface.mesh().vertices;
-    if (vertices.empty())
-      throw std::invalid_argument("the penetrator's surface mesh has no vertices");
-    box_lower = box_upper = vertices.front();
-    for (const Point<dim> &vertex : vertices)
-      for (unsigned int d = 0; d < dim; ++d)
-        {
-          box_lower[d] = std::min(box_lower[d], vertex[d]);
-          box_upper[d] = std::max(box_upper[d], vertex[d]);
-        }
+    std::tie(box_lower, box_upper) = surface.bounding_box();
     // A node on the box's faces is inside by at most round-off; the margin
     // keeps it in the exact query.
     const double margin = 1e-9 * (box_upper - box_lower).norm();
@@ -250,7 +242,7 @@ namespace penetrator::solver
 
   template <int dim>
   PenetratorContact<dim>::PenetratorContact(ExplicitDynamics<dim> &engine, MPI_Comm communicator,
-                                            const geometry::RigidSurface<dim> &surface,
+                                            const geometry::RigidSurfaceQuery<dim> &surface,
                                             const double guide_rod_radius,
                                             const ContactParameters &parameters,
                                             const double interface_friction_angle,
@@ -519,25 +511,30 @@ namespace penetrator::solver
   double PenetratorContact<dim>::fly_freely(const double maximum_time)
   {
     Implementation &m = *impl;
-    if constexpr (dim != 2)
+    // A body of revolution: the flight is decided in each node's meridian plane.
+    const geometry::PenetratorBoundaryMesh<2> *meridian = m.surface.meridian();
+    if (meridian == nullptr)
       return 0.0;
     else
       {
-        const bool axial_only = !m.body.free_directions[0] && m.body.free_directions[1];
+        constexpr unsigned int axis = dim - 1;
+        const bool axial_only = m.body.free_directions == RigidBody<dim>::axis_only();
         if (!axial_only || m.force_on_body.norm() > 0.0 || !(maximum_time > 0.0))
           return 0.0;
         // Downward clearance of the nearest node below the body's lower surface.
         double clearance = std::numeric_limits<double>::infinity();
-        for (const Point<2> &x : m.last_positions)
+        Tensor<1, dim> radial;
+        for (const Point<dim> &x : m.last_positions)
           clearance = std::min(clearance, geometry::downward_axial_clearance(
-                                              m.surface.mesh(), Point<2>(x[0], x[1] - m.state.position[1])));
+                                              *meridian, Point<2>(radial_direction(x, radial),
+                                                                  x[axis] - m.state.position[axis])));
         clearance = dealii::Utilities::MPI::min(clearance, m.communicator);
 
         // The velocity at the last step's time from its half-step value, and
         // the time at which z(t) = z0 + v0 t - g t^2 / 2 has gone down by the clearance.
         const double g = m.body.gravity;
-        const double a = m.state.acceleration[1];
-        const double v0 = m.state.velocity[1] + 0.5 * m.state.previous_time_step * a;
+        const double a = m.state.acceleration[axis];
+        const double v0 = m.state.velocity[axis] + 0.5 * m.state.previous_time_step * a;
         if (g == 0.0 && v0 >= 0.0)
           return 0.0; // at rest or leaving for good: nothing to skip
         double flight = maximum_time;
@@ -550,9 +547,9 @@ namespace penetrator::solver
           }
         const double drop = v0 * flight - 0.5 * g * flight * flight;
         const double v1 = v0 - g * flight;
-        m.state.position[1] += drop;
+        m.state.position[axis] += drop;
         // Back to a half-step velocity, so that the next step continues the path.
-        m.state.velocity[1] = v1 - 0.5 * m.state.previous_time_step * a;
+        m.state.velocity[axis] = v1 - 0.5 * m.state.previous_time_step * a;
         m.body_energies.body_gravity_work -= m.body.mass * g * drop;
         return flight;
       }

@@ -13,7 +13,7 @@
 namespace penetrator::geometry
 {
   template <int dim>
-  class RigidSurface;
+  class RigidSurfaceQuery;
 }
 
 namespace penetrator::solver
@@ -121,7 +121,8 @@ namespace penetrator::solver
   /**
    * Penalty contact with Coulomb friction between the soil nodes of an
    * ExplicitDynamics engine and a rigid obstacle: the union of a rigid body
-   * bounded by a RigidSurface (the penetrator, moving with the body) and a
+   * bounded by a RigidSurfaceQuery (the penetrator, moving with the body: a
+   * RigidSurface, or in 3D a RevolvedSurface of the meridian) and a
    * fixed, frictionless guide rod r <= r0 on the axis (absent when r0 = 0). The body is
    * advanced here with the engine's time steps.
    *
@@ -171,7 +172,7 @@ namespace penetrator::solver
      * nodes lie up to X mm inside it (Impacts/Initial embedment = E m)".
      */
     PenetratorContact(ExplicitDynamics<dim> &engine, MPI_Comm communicator,
-                      const geometry::RigidSurface<dim> &surface, double guide_rod_radius,
+                      const geometry::RigidSurfaceQuery<dim> &surface, double guide_rod_radius,
                       const ContactParameters &parameters, double interface_friction_angle,
                       double cfl_safety_factor, const RigidBody<dim> &body,
                       const RigidBodyState<dim> &initial_state);
@@ -213,7 +214,8 @@ namespace penetrator::solver
      * a soil at rest: the caller must judge the soil quiet enough for its
      * remaining motion to be left out over the flight. The body's energy
      * terms stay exact (kinetic plus potential energy are conserved along
-     * the path). Axisymmetric (dim = 2) bodies moving along the axis only;
+     * the path). Bodies of revolution (a surface with a meridian(): the 2D
+     * RigidSurface, the RevolvedSurface) moving along the axis only;
      * returns 0 otherwise. Collective.
      */
     double fly_freely(double maximum_time);
