@@ -31,3 +31,10 @@ add_project_executable(benchmark_penetrator_contact
   DEPENDS
     solver)
 set_target_properties(benchmark_penetrator_contact PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+add_project_executable(benchmark_revolved_contact
+  SOURCES
+    benchmark_revolved_contact.cc
+  DEPENDS
+    solver)
+set_target_properties(benchmark_revolved_contact PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
