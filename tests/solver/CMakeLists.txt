@@ -48,3 +48,4 @@ add_gtest(test_far_field_springs SOURCES test_far_field_springs.cc DEPENDS solve
 add_gtest(test_local_damping SOURCES test_local_damping.cc DEPENDS solver solver_test_main LABELS unit)
 add_gtest(test_state_transfer_projection SOURCES test_state_transfer_projection.cc DEPENDS solver solver_test_main
   LABELS unit MPI_RANKS 2 TIMEOUT 120)
+add_gtest(test_contact_flight_3d SOURCES test_contact_flight_3d.cc DEPENDS solver solver_test_main LABELS unit)
