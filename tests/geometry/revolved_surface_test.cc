@@ -204,8 +204,10 @@ namespace
     // vertices on the exact surface, so each lies within its own faceting
     // error of it (and the exact surface within that of each mesh): the two
     // lie within the sum of the two errors. Measured at h = 2 mm: the
-    // meridian's chords h^2 / (8 S) = 7 um off the camber arc (S = 70 mm),
-    // the triangles about h^2 / (8 R) = 29 um off the shell's hoop circle.
+    // meridian 6.8 um off the camber arc (chords h^2 / (8 S) = 7 um, S = 70
+    // mm), the triangles 36 um off the shell's hoop circle (a chord h gives
+    // h^2 / (8 R) = 29 um; gmsh's edges are somewhat longer than h). The
+    // largest difference of the two distances is 27 um of the 43 um.
     const double distance_tolerance =
         meridian_faceting.largest_deviation + triangle_faceting.largest_deviation;
     // Normals: each query's normal is its closest facet's (or a blend of
