@@ -48,4 +48,15 @@ add_gtest(test_far_field_springs SOURCES test_far_field_springs.cc DEPENDS solve
 add_gtest(test_local_damping SOURCES test_local_damping.cc DEPENDS solver solver_test_main LABELS unit)
 add_gtest(test_state_transfer_projection SOURCES test_state_transfer_projection.cc DEPENDS solver solver_test_main
   LABELS unit MPI_RANKS 2 TIMEOUT 120)
+
+# The blow in 3D against the axisymmetric model, at solver level: the first
+# milliseconds in CI, blow 1 to rest as a study (ctest -L study).
+add_gtest(test_penetration_3d SOURCES test_penetration_3d.cc DEPENDS impact solver solver_test_main
+  LABELS integration MPI_RANKS 2 TIMEOUT 900)
+target_compile_definitions(test_penetration_3d PRIVATE PENETRATOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME test_penetration_3d_study
+  COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:test_penetration_3d>
+    --gtest_also_run_disabled_tests --gtest_filter=*DISABLED_Study*)
+set_tests_properties(test_penetration_3d_study PROPERTIES
+  LABELS study TIMEOUT 3600 PROCESSORS 2 ENVIRONMENT "${PENETRATOR_TEST_ENVIRONMENT}")
 add_gtest(test_contact_flight_3d SOURCES test_contact_flight_3d.cc DEPENDS solver solver_test_main LABELS unit)
