@@ -11,6 +11,7 @@ endif()
 add_project_library(geometry
   SOURCES
     axial_clearance.cc
+    contact_boundary_snap.cc
     concave_arc_nose.cc
     gmsh_node_table.cc
     gmsh_session.cc

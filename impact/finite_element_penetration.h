@@ -118,6 +118,9 @@ namespace penetrator::impact
     double remeshing_energy = 0.0;     ///< kinetic plus stored energy the transfer added, J
     unsigned long long points_pulled_inside = 0; ///< new points outside the old mesh (StateTransferReport)
     unsigned int solver_iterations = 0;          ///< largest CG iteration count of the projections
+    /// New boundary vertices put back on the penetrator where the old soil touched it (geometry::ContactBoundarySnap).
+    unsigned int contact_vertices_moved = 0;
+    double largest_contact_move = 0.0; ///< the largest of those moves, m
     /// The damped re-equilibration on the new mesh, from the transfer to rest.
     BlowRecord reequilibration;
     double wall_time = 0.0; ///< s, meshing, transfer and re-equilibration

@@ -1,5 +1,6 @@
 #include "impact/finite_element_penetration_implementation.h"
 
+#include "geometry/contact_boundary_snap.h"
 #include "geometry/soil_mesh.h"
 #include "solver/current_mesh_quality.h"
 #include "solver/state_transfer.h"
@@ -65,8 +66,17 @@ namespace penetrator::impact
     sizes.fine_zone_depth =
         std::max(sizes.fine_zone_depth, tip_depth() + m.parameters.blow_sequence.remeshing.fine_zone_below_tip);
     const double rod_radius = m.parameters.soil_domain.guide_rod_radius;
-    const geometry::SoilMesh<2> mesh = geometry::generate_on_root_and_broadcast<2>(
+    geometry::SoilMesh<2> mesh = geometry::generate_on_root_and_broadcast<2>(
         [&] { return geometry::mesh_soil_outline(outline, sizes, rod_radius); }, m.communicator);
+    // Where the old soil touched the penetrator the new boundary starts on
+    // its surface: neither off it on a chord of the concave nose (struck by
+    // the next blow, it rattles against the nose) nor inside it (a spring
+    // loaded without work). A tenth of the near-axis size (0.4 mm in the
+    // coarse case) covers the moves measured there, up to 0.27 mm.
+    const geometry::ContactBoundarySnap snap = geometry::snap_contact_boundary_to_penetrator(
+        mesh, outline, *m.surface, m.contact->tip_height(), 0.1 * m.parameters.mesh.size_near_axis);
+    record.contact_vertices_moved = snap.vertices_moved;
+    record.largest_contact_move = snap.largest_move;
     auto triangulation = std::make_unique<dealii::parallel::distributed::Triangulation<2>>(m.communicator);
     geometry::create_triangulation(mesh, *triangulation);
     auto soil = std::make_unique<solver::ExplicitDynamics<2>>(*triangulation, m.parameters.engine,
@@ -91,11 +101,10 @@ namespace penetrator::impact
     m.soil = std::move(soil);
     m.triangulation = std::move(triangulation);
     m.bottom_displacement_offset += bottom_displacement;
-    // The soil in contact already lies inside the penetrator by its penalty
-    // penetration, and the new boundary's nodes between the old ones on the
-    // chords of the curved nose: a sagitta L^2 / (8 rho), a few hundredths of
-    // the near-axis size for the nose's curvature radius rho = 2 psi R. A
-    // tenth of that size lets them in and still refuses a broken outline.
+    // The boundary in contact now lies on the penetrator's surface; a vertex
+    // inside it where the old soil was out of contact may start up to the
+    // same tenth of the near-axis size inside, and a broken outline is still
+    // refused.
     m.contact = m.make_contact(body, 0.1 * m.parameters.mesh.size_near_axis);
     record.cells_after = m.triangulation->n_global_active_cells();
     const geometry::MeshQuality quality_after = solver::compute_current_mesh_quality(*m.soil, m.communicator);

@@ -3,6 +3,7 @@ add_gtest(geometry_unit_tests
     nose_profile_test.cc
     penetrator_surface_mesh_test.cc
     rigid_surface_test.cc
+    contact_boundary_snap_test.cc
     soil_mesh_test.cc
     bad_input_test.cc
     geo_files_test.cc

@@ -4,21 +4,26 @@
 // after blows 1 (0.22) and 4 (0.29).
 // - Every remesh is a row of remeshing.csv with the columns.
 // - The new mesh is good again: a scaled Jacobian of at least 0.3 (measured
-//   0.37 and 0.44), better than the old one.
+//   0.37 and 0.59), better than the old one.
 // - The mass is conserved to round-off (the density correction), and the
-//   projection alone changes it by less than 1e-4 (measured 7.8e-6 and
-//   3.5e-5: the new boundary cuts the old one's corners by a fraction of a
+//   projection alone changes it by less than 1e-4 (measured 9.0e-6 and
+//   3.6e-5: the new boundary cuts the old one's corners by a fraction of a
 //   cell).
 // - The transfer changes the stored elastic energy by less than 2e-3 W
 //   (measured 1.1e-3 and 0.9e-3 J: the projection smooths the stress peaks
 //   at the nose), and the energy it adds is booked (remeshing_energy_J).
 // - The curve goes on smoothly: the damped re-equilibration moves the
-//   penetrator by less than 2 % of the blow's increment (measured 0.84 % and
-//   0.08 %), each blow still goes deeper, and the audit of every blow closes
-//   as without remeshing (3e-3 W; measured at most 2.8e-3 W).
-// Remeshing after every blow, not tested here: blow 5 of the coarse case then
-// shows a contact event (peak force 1047 N, audit -1e-2 W) that is not yet
-// understood (README, Remeshing).
+//   penetrator by less than 2 % of the blow's increment (measured 0.02 % and
+//   0.2 %), each blow still goes deeper, and the audit of every blow closes
+//   as without remeshing (3e-3 W; measured at most 2.9e-3 W).
+// Remeshed after every blow (4 remeshes), the audit stays closed: each
+// remesh puts the new boundary back on the penetrator where the old soil
+// touched it (geometry::snap_contact_boundary_to_penetrator). Without that,
+// nodes left on the chords of the concave nose, 0.11 to 0.16 mm off it,
+// rattled against the next blow's nose: blow 5 had a residual of -1.0e-2 W
+// and a peak force of 1047 N, and a node started inside the penetrator on
+// the new mesh loaded its spring without work (re-equilibration after blow
+// 1: -1.07e-3 J).
 // - Without remeshing there is no remeshing.csv.
 
 #include "tests/impact/penetrator_run_support.h"
@@ -62,7 +67,8 @@ namespace
               "blow,cells_before,cells_after,min_scaled_jacobian_before,min_scaled_jacobian_after,"
               "max_aspect_ratio_before,max_aspect_ratio_after,axial_force_before_N,axial_force_after_N,"
               "stored_energy_before_J,stored_energy_after_J,mass_before_kg,projected_mass_kg,mass_after_kg,"
-              "remeshing_energy_J,points_pulled_inside,solver_iterations,reequilibration_steps,"
+              "remeshing_energy_J,points_pulled_inside,solver_iterations,contact_vertices_moved,"
+              "largest_contact_move_m,reequilibration_steps,"
               "reequilibration_plastic_work_J,reequilibration_damping_work_J,reequilibration_depth_change_m,"
               "reequilibration_energy_residual_J,wall_time_s");
     const Table blows = read_table(scratch / "remeshed" / "depth_vs_impact.csv");
@@ -97,6 +103,38 @@ namespace
         const auto &row = blows.rows[blow];
         EXPECT_GT(row.at("increment_m"), 0.0) << "blow " << blow;
         EXPECT_LE(std::abs(row.at("energy_residual_J")), 3e-3 * impact_energy) << "blow " << blow;
+      }
+  }
+
+  TEST_F(RemeshingRun, RemeshedAfterEveryBlowTheAuditStaysClosed)
+  {
+    const RunResult result =
+        run_coarse("subsection Remeshing\nset Enable remeshing = true\nset Every number of blows = 1\nend",
+                   "every_blow");
+    ASSERT_EQ(result.exit_status, 0) << result.standard_error;
+    const Table remeshes = read_table(scratch / "every_blow" / "remeshing.csv");
+    const Table blows = read_table(scratch / "every_blow" / "depth_vs_impact.csv");
+    ASSERT_EQ(blows.rows.size(), 6u);
+    ASSERT_EQ(remeshes.rows.size(), 4u);
+    const double impact_energy = 1.0;       // J, Impacts/Impact energy of the coarse case
+    const double size_near_axis = 0.004;    // m, Mesh/Size near the axis of the coarse case
+    for (const auto &row : remeshes.rows)
+      {
+        // Measured 2, 4, 5 and 3 vertices, moved by up to 0.27 mm.
+        EXPECT_GT(row.at("contact_vertices_moved"), 0.0) << "blow " << row.at("blow");
+        EXPECT_LE(row.at("largest_contact_move_m"), 0.1 * size_near_axis) << "blow " << row.at("blow");
+        // The contact on the new mesh starts unloaded: measured at most 2.9e-4 J.
+        EXPECT_LE(std::abs(row.at("reequilibration_energy_residual_J")), 5e-4 * impact_energy)
+            << "blow " << row.at("blow");
+      }
+    for (unsigned int blow = 1; blow < blows.rows.size(); ++blow)
+      {
+        const auto &row = blows.rows[blow];
+        EXPECT_GT(row.at("increment_m"), 0.0) << "blow " << blow;
+        // As on the fixed mesh (README: 2-3e-3 W with re-landings); measured at most 2.3e-3 W.
+        EXPECT_LE(std::abs(row.at("energy_residual_J")), 3e-3 * impact_energy) << "blow " << blow;
+        // The fixed mesh's peaks reach 681 N, the remeshed blows' 757 N.
+        EXPECT_LT(row.at("peak_force_N"), 900.0) << "blow " << blow;
       }
   }
 
