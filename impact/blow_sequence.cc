@@ -7,6 +7,7 @@
 #include "impact/remeshing_table.h"
 #include "materials/mohr_coulomb.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <deal.II/base/mpi.h>
@@ -182,7 +183,14 @@ namespace penetrator::impact
     log << "  depth after " << last.blow << " blows: finite-element " << last.depth * 1e3
         << " mm, closed-form " << reference * 1e3 << " mm (ratio " << last.depth / reference << ")";
     if (remeshing.enabled)
-      log << ", " << remeshes.size() << " remesh(es) (" << (directory / "remeshing.csv").string() << ")";
+      {
+        const auto accepted = std::count_if(remeshes.begin(), remeshes.end(),
+                                            [](const RemeshRecord &remesh) { return remesh.accepted; });
+        log << ", " << accepted << " remesh(es)";
+        if (static_cast<std::size_t>(accepted) < remeshes.size())
+          log << " and " << remeshes.size() - accepted << " rejected as worse";
+        log << " (" << (directory / "remeshing.csv").string() << ")";
+      }
     log << "\n"
         << "  wrote " << (directory / "depth_vs_impact.csv").string() << ", "
         << (directory / "comparison.csv").string() << ", " << (directory / "solution.pvd").string() << "\n  "

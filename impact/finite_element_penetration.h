@@ -105,6 +105,12 @@ namespace penetrator::impact
   struct RemeshRecord
   {
     unsigned int blow = 0; ///< the remesh follows this blow
+    /**
+     * false: the new mesh was worse than the current one (a smaller scaled
+     * Jacobian) and the run kept the current mesh; the "after" cells and
+     * quality are the rejected mesh's, the rest describes the kept state.
+     */
+    bool accepted = true;
     unsigned long long cells_before = 0, cells_after = 0;
     double min_scaled_jacobian_before = 0.0, min_scaled_jacobian_after = 0.0;
     double max_aspect_ratio_before = 0.0, max_aspect_ratio_after = 0.0;
@@ -170,7 +176,12 @@ namespace penetrator::impact
      * the tip; the state carried over by solver::transfer_state; the
      * penetrator put on the new mesh as it was; then a damped
      * re-equilibration to rest. The run's time, energies and ParaView series
-     * go on. Throws std::runtime_error if gmsh cannot mesh the outline.
+     * go on. With Remeshing/Reject a worse mesh, a new mesh whose smallest
+     * scaled Jacobian is below the current mesh's is rejected: the run goes
+     * on with the current mesh and state,
+     * untouched (RemeshRecord::accepted false, the rejected mesh's cells and
+     * quality in the "after" fields). Throws std::runtime_error if gmsh
+     * cannot mesh the outline.
      */
     RemeshRecord remesh(unsigned int blow);
 

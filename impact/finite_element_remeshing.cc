@@ -1,6 +1,7 @@
 #include "impact/finite_element_penetration_implementation.h"
 
 #include "geometry/contact_boundary_snap.h"
+#include "geometry/mesh_quality.h"
 #include "geometry/soil_mesh.h"
 #include "solver/current_mesh_quality.h"
 #include "solver/state_transfer.h"
@@ -79,6 +80,24 @@ namespace penetrator::impact
     record.largest_contact_move = snap.largest_move;
     auto triangulation = std::make_unique<dealii::parallel::distributed::Triangulation<2>>(m.communicator);
     geometry::create_triangulation(mesh, *triangulation);
+    // The engine starts on its triangulation's vertices, so this is the new
+    // engine's current quality too.
+    const geometry::MeshQuality quality_after = geometry::compute_mesh_quality(*triangulation);
+    record.cells_after = triangulation->n_global_active_cells();
+    record.min_scaled_jacobian_after = quality_after.min_scaled_jacobian;
+    record.max_aspect_ratio_after = quality_after.max_aspect_ratio;
+    if (m.parameters.blow_sequence.remeshing.reject_worse_mesh &&
+        quality_after.min_scaled_jacobian < quality_before.min_scaled_jacobian)
+      {
+        // A remesh is for a better mesh: a worse one is not worth the
+        // projection's smoothing of the state. The current state is at rest.
+        record.accepted = false;
+        record.stored_energy_before = record.stored_energy_after = m.soil->stored_elastic_energy();
+        record.mass_before = record.projected_mass = record.mass_after = m.soil->total_mass();
+        record.axial_force_after = record.axial_force_before;
+        record.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+        return record;
+      }
     auto soil = std::make_unique<solver::ExplicitDynamics<2>>(*triangulation, m.parameters.engine,
                                                               m.parameters.soil.mohr_coulomb);
 
@@ -106,10 +125,6 @@ namespace penetrator::impact
     // same tenth of the near-axis size inside, and a broken outline is still
     // refused.
     m.contact = m.make_contact(body, 0.1 * m.parameters.mesh.size_near_axis);
-    record.cells_after = m.triangulation->n_global_active_cells();
-    const geometry::MeshQuality quality_after = solver::compute_current_mesh_quality(*m.soil, m.communicator);
-    record.min_scaled_jacobian_after = quality_after.min_scaled_jacobian;
-    record.max_aspect_ratio_after = quality_after.max_aspect_ratio;
 
     record.reequilibration = m.run_until_rest(blow, m.energy_totals(), {}, true);
     record.axial_force_after = m.contact->axial_contact_force();

@@ -35,6 +35,11 @@ namespace penetrator::impact
     prm.declare_entry("Every number of blows", std::to_string(defaults.every_blows), Integer(0),
                       "Also remesh after every this many blows, whatever the quality; 0 remeshes on quality "
                       "only. Range: [0, inf).");
+    prm.declare_entry("Reject a worse mesh", defaults.reject_worse_mesh ? "true" : "false", Bool(),
+                      "Whether a new mesh whose smallest scaled Jacobian is below the current mesh's is "
+                      "rejected: the run then goes on with the current mesh and state, says so in the log "
+                      "and marks the row of remeshing.csv with accepted = 0. false takes every new mesh, so "
+                      "that Every number of blows remeshes on schedule whatever it gives.");
     prm.declare_entry("Fine zone below the tip", geometry::default_value_text(defaults.fine_zone_below_tip),
                       Double(),
                       "The new mesh's fine zone (Mesh/Size near axis) reaches down to the deeper of Mesh/Fine "
@@ -51,6 +56,7 @@ namespace penetrator::impact
     minimum_scaled_jacobian = prm.get_double("Minimum scaled Jacobian");
     maximum_aspect_ratio = prm.get_double("Maximum aspect ratio");
     every_blows = prm.get_integer("Every number of blows");
+    reject_worse_mesh = prm.get_bool("Reject a worse mesh");
     fine_zone_below_tip = prm.get_double("Fine zone below the tip");
     prm.leave_subsection();
     check_parameter_range(s + "Minimum scaled Jacobian", minimum_scaled_jacobian, "", {0.0, false, 1.0, false});

@@ -24,6 +24,8 @@ namespace penetrator::impact
     double maximum_aspect_ratio = 10.0;
     /// Also remesh after every this many blows; 0: only on quality.
     unsigned int every_blows = 0;
+    /// Keep the current mesh when the new one has a smaller scaled Jacobian.
+    bool reject_worse_mesh = true;
     /// m: the remeshed fine zone reaches at least this far below the tip, (0, inf).
     double fine_zone_below_tip = 0.05;
 

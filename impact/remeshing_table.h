@@ -9,7 +9,8 @@
 namespace penetrator::impact
 {
   /**
-   * remeshing.csv, one row per remesh (RemeshRecord), SI units: blow, cells
+   * remeshing.csv, one row per remesh (RemeshRecord), SI units: blow,
+   * whether the new mesh was accepted (1) or rejected as worse (0), cells
    * and quality before and after, the penetrator's axial contact force at
    * rest before and after, the stored elastic energy before and right after
    * the transfer, the mass before, projected and after, the energy the

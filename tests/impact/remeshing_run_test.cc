@@ -23,7 +23,10 @@
 // rattled against the next blow's nose: blow 5 had a residual of -1.0e-2 W
 // and a peak force of 1047 N, and a node started inside the penetrator on
 // the new mesh loaded its spring without work (re-equilibration after blow
-// 1: -1.07e-3 J).
+// 1: -1.07e-3 J). All four remeshes are taken (Reject a worse mesh =
+// false): with the rejection the one after blow 3 is refused, and blow 4 on
+// the kept mesh shows the rattling again without any vertex off the nose
+// (-0.56 % of W, README, Remeshing: still open).
 // - Without remeshing there is no remeshing.csv.
 
 #include "tests/impact/penetrator_run_support.h"
@@ -64,7 +67,7 @@ namespace
 
     const Table remeshes = read_table(scratch / "remeshed" / "remeshing.csv");
     EXPECT_EQ(remeshes.header,
-              "blow,cells_before,cells_after,min_scaled_jacobian_before,min_scaled_jacobian_after,"
+              "blow,accepted,cells_before,cells_after,min_scaled_jacobian_before,min_scaled_jacobian_after,"
               "max_aspect_ratio_before,max_aspect_ratio_after,axial_force_before_N,axial_force_after_N,"
               "stored_energy_before_J,stored_energy_after_J,mass_before_kg,projected_mass_kg,mass_after_kg,"
               "remeshing_energy_J,points_pulled_inside,solver_iterations,contact_vertices_moved,"
@@ -109,7 +112,8 @@ namespace
   TEST_F(RemeshingRun, RemeshedAfterEveryBlowTheAuditStaysClosed)
   {
     const RunResult result =
-        run_coarse("subsection Remeshing\nset Enable remeshing = true\nset Every number of blows = 1\nend",
+        run_coarse("subsection Remeshing\nset Enable remeshing = true\nset Every number of blows = 1\n"
+                   "set Reject a worse mesh = false\nend",
                    "every_blow");
     ASSERT_EQ(result.exit_status, 0) << result.standard_error;
     const Table remeshes = read_table(scratch / "every_blow" / "remeshing.csv");
@@ -136,6 +140,43 @@ namespace
         // The fixed mesh's peaks reach 681 N, the remeshed blows' 757 N.
         EXPECT_LT(row.at("peak_force_N"), 900.0) << "blow " << blow;
       }
+  }
+
+  TEST_F(RemeshingRun, AWorseMeshIsRejectedAndTheRunKeepsItsMesh)
+  {
+    // The coarse case on one rank, remeshed after each of 4 blows: the mesh
+    // made after blow 3 would have a smallest scaled Jacobian of 0.519
+    // against the current 0.524 (measured).
+    const RunResult result = run_file(read(coarse_file) +
+                                          "\nsubsection Impacts\nset Number of impacts = 4\nend\n"
+                                          "subsection Remeshing\nset Enable remeshing = true\n"
+                                          "set Every number of blows = 1\nend\n",
+                                      "rejecting");
+    ASSERT_EQ(result.exit_status, 0) << result.standard_error;
+    EXPECT_NE(result.standard_output.find("remesh after blow 3 rejected"), std::string::npos)
+        << result.standard_output;
+    EXPECT_NE(result.standard_output.find("2 remesh(es) and 1 rejected as worse"), std::string::npos)
+        << result.standard_output;
+    const Table remeshes = read_table(scratch / "rejecting" / "remeshing.csv");
+    const Table blows = read_table(scratch / "rejecting" / "depth_vs_impact.csv");
+    ASSERT_EQ(remeshes.rows.size(), 3u);
+    ASSERT_EQ(blows.rows.size(), 5u);
+    for (const auto &row : remeshes.rows)
+      {
+        const bool better = row.at("min_scaled_jacobian_after") >= row.at("min_scaled_jacobian_before");
+        EXPECT_EQ(row.at("accepted"), better ? 1.0 : 0.0) << "blow " << row.at("blow");
+      }
+    const auto &rejected = remeshes.rows[2];
+    ASSERT_EQ(rejected.at("blow"), 3.0);
+    EXPECT_EQ(rejected.at("accepted"), 0.0);
+    EXPECT_LT(rejected.at("min_scaled_jacobian_after"), rejected.at("min_scaled_jacobian_before"));
+    // Nothing was carried over nor re-equilibrated: blow 4 starts where blow 3 came to rest, on its mesh.
+    EXPECT_EQ(rejected.at("reequilibration_steps"), 0.0);
+    EXPECT_EQ(rejected.at("remeshing_energy_J"), 0.0);
+    EXPECT_EQ(rejected.at("mass_after_kg"), rejected.at("mass_before_kg"));
+    EXPECT_EQ(rejected.at("cells_before"), remeshes.rows[1].at("cells_after"));
+    EXPECT_NEAR(blows.rows[4].at("depth_m") - blows.rows[4].at("increment_m"), blows.rows[3].at("depth_m"),
+                1e-12); // m: the CSV's 12 digits
   }
 
   TEST_F(RemeshingRun, NoRemeshingNoTable)
