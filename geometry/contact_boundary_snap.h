@@ -8,7 +8,7 @@ namespace penetrator::geometry
   /** What snap_contact_boundary_to_penetrator() did. */
   struct ContactBoundarySnap
   {
-    /// New top-surface vertices moved onto the penetrator surface.
+    /// Vertices of the new boundary moved onto the penetrator's surface.
     unsigned int vertices_moved = 0;
     /// The largest distance one was moved, m.
     double largest_move = 0.0;

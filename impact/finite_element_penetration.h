@@ -178,10 +178,9 @@ namespace penetrator::impact
      * re-equilibration to rest. The run's time, energies and ParaView series
      * go on. With Remeshing/Reject a worse mesh, a new mesh whose smallest
      * scaled Jacobian is below the current mesh's is rejected: the run goes
-     * on with the current mesh and state,
-     * untouched (RemeshRecord::accepted false, the rejected mesh's cells and
-     * quality in the "after" fields). Throws std::runtime_error if gmsh
-     * cannot mesh the outline.
+     * on with the current mesh and state, untouched (RemeshRecord::accepted
+     * false, the rejected mesh's cells and quality in the "after" fields).
+     * Throws std::runtime_error if gmsh cannot mesh the outline.
      */
     RemeshRecord remesh(unsigned int blow);
 

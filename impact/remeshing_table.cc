@@ -20,8 +20,8 @@ namespace penetrator::impact
              "reequilibration_plastic_work_J,reequilibration_damping_work_J,reequilibration_depth_change_m,"
              "reequilibration_energy_residual_J,wall_time_s\n";
       for (const RemeshRecord &r : records)
-        out << r.blow << ',' << (r.accepted ? 1 : 0) << ',' << r.cells_before << ',' << r.cells_after << ',' << r.min_scaled_jacobian_before
-            << ',' << r.min_scaled_jacobian_after << ',' << r.max_aspect_ratio_before << ','
+        out << r.blow << ',' << (r.accepted ? 1 : 0) << ',' << r.cells_before << ',' << r.cells_after << ','
+            << r.min_scaled_jacobian_before << ',' << r.min_scaled_jacobian_after << ',' << r.max_aspect_ratio_before << ','
             << r.max_aspect_ratio_after << ',' << r.axial_force_before << ',' << r.axial_force_after << ','
             << r.stored_energy_before << ',' << r.stored_energy_after << ',' << r.mass_before << ','
             << r.projected_mass << ',' << r.mass_after << ',' << r.remeshing_energy << ','

@@ -14,8 +14,10 @@ namespace penetrator::impact
    * and quality before and after, the penetrator's axial contact force at
    * rest before and after, the stored elastic energy before and right after
    * the transfer, the mass before, projected and after, the energy the
-   * transfer added, what the re-equilibration took (steps, plastic and
-   * damping work, depth change, audit residual) and the wall time.
+   * transfer added, how many boundary vertices were put back on the
+   * penetrator and the largest move, what the re-equilibration took
+   * (steps, plastic and damping work, depth change, audit residual) and the
+   * wall time.
    */
   void write_remeshing_csv(const std::string &path, const std::vector<RemeshRecord> &records);
 
