@@ -290,8 +290,8 @@ TEST_F(PenetratorExecutable, PrintedDefaultsAreACompleteDocumentedParameterFile)
       else
         documentation.clear();
     }
-  // The fifteen subsections' 66 entries (update when entries are added).
-  EXPECT_EQ(entries, 66u);
+X
+  EXPECT_EQ(entries, 67u);
   for (const char *subsection :
        {"Penetrator", "Soil", "Environment", "Impacts", "Closed-form model", "Output", "Parameter sweep",
         "Soil domain", "Mesh", "Time stepping", "Boundary conditions", "Contact", "Blow sequence",
