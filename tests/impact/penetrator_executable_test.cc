@@ -290,7 +290,7 @@ TEST_F(PenetratorExecutable, PrintedDefaultsAreACompleteDocumentedParameterFile)
       else
         documentation.clear();
     }
-X
+  // The fifteen subsections' 67 entries (update when entries are added).
   EXPECT_EQ(entries, 67u);
   for (const char *subsection :
        {"Penetrator", "Soil", "Environment", "Impacts", "Closed-form model", "Output", "Parameter sweep",
