@@ -106,6 +106,12 @@ namespace penetrator::impact
   struct RemeshRecord
   {
     unsigned int blow = 0; ///< the remesh follows this blow
+    /**
+     * false: the new mesh was worse than the current one (a smaller scaled
+     * Jacobian) and the run kept the current mesh; the "after" cells and
+     * quality are the rejected mesh's, the rest describes the kept state.
+     */
+    bool accepted = true;
     unsigned long long cells_before = 0, cells_after = 0;
     double min_scaled_jacobian_before = 0.0, min_scaled_jacobian_after = 0.0;
     double max_aspect_ratio_before = 0.0, max_aspect_ratio_after = 0.0;
@@ -119,6 +125,9 @@ namespace penetrator::impact
     double remeshing_energy = 0.0;     ///< kinetic plus stored energy the transfer added, J
     unsigned long long points_pulled_inside = 0; ///< new points outside the old mesh (StateTransferReport)
     unsigned int solver_iterations = 0;          ///< largest CG iteration count of the projections
+    /// New boundary vertices put back on the penetrator where the old soil touched it (geometry::ContactBoundarySnap).
+    unsigned int contact_vertices_moved = 0;
+    double largest_contact_move = 0.0; ///< the largest of those moves, m
     /// The damped re-equilibration on the new mesh, from the transfer to rest.
     BlowRecord reequilibration;
     double wall_time = 0.0; ///< s, meshing, transfer and re-equilibration
@@ -179,7 +188,11 @@ namespace penetrator::impact
      * the tip; the state carried over by solver::transfer_state; the
      * penetrator put on the new mesh as it was; then a damped
      * re-equilibration to rest. The run's time, energies and ParaView series
-     * go on. Throws std::runtime_error if gmsh cannot mesh the outline.
+     * go on. With Remeshing/Reject a worse mesh, a new mesh whose smallest
+     * scaled Jacobian is below the current mesh's is rejected: the run goes
+     * on with the current mesh and state, untouched (RemeshRecord::accepted
+     * false, the rejected mesh's cells and quality in the "after" fields).
+     * Throws std::runtime_error if gmsh cannot mesh the outline.
      */
     RemeshRecord remesh(unsigned int blow);
 

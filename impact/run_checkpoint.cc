@@ -19,7 +19,7 @@ namespace penetrator::impact
     constexpr std::uint32_t run_state_version = 1;
 
     // The records are saved field by field (visit_fields): a field added to them must be visited too.
-    static_assert(sizeof(BlowPhases) == 48 && sizeof(BlowRecord) == 224 && sizeof(RemeshRecord) == 368,
+    static_assert(sizeof(BlowPhases) == 48 && sizeof(BlowRecord) == 224 && sizeof(RemeshRecord) == 376,
                   "BlowRecord, BlowPhases or RemeshRecord changed: update visit_fields() in run_checkpoint.cc");
 
     /// Calls @p visit with every field of @p record, in a fixed order (Record may be const).
@@ -44,13 +44,15 @@ namespace penetrator::impact
                                                                                             Visit &&visit)
     {
       visit(r.blow);
-      visit(r.solver_iterations);
+      visit(r.accepted);
+      for (auto *value : {&r.solver_iterations, &r.contact_vertices_moved})
+        visit(*value);
       for (auto *value : {&r.cells_before, &r.cells_after, &r.points_pulled_inside})
         visit(*value);
       for (auto *value : {&r.min_scaled_jacobian_before, &r.min_scaled_jacobian_after,
                           &r.max_aspect_ratio_before, &r.max_aspect_ratio_after, &r.axial_force_before,
                           &r.axial_force_after, &r.stored_energy_before, &r.stored_energy_after, &r.mass_before,
-                          &r.projected_mass, &r.mass_after, &r.remeshing_energy, &r.wall_time})
+                          &r.projected_mass, &r.mass_after, &r.remeshing_energy, &r.largest_contact_move, &r.wall_time})
         visit(*value);
       visit_fields(r.reequilibration, visit);
     }
