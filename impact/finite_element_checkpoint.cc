@@ -2,6 +2,7 @@
 
 #include "solver/binary_record.h"
 #include "solver/checkpoint_directory.h"
+#include "solver/rank_failure.h"
 
 #include <deal.II/base/mpi.h>
 #include <fstream>
@@ -97,6 +98,14 @@ namespace penetrator::impact
       return state;
     }
 
+    /// Throws on every rank if reading @p checkpoint failed on any.
+    void throw_if_resume_failed(const std::string &failure, const fs::path &checkpoint, MPI_Comm communicator)
+    {
+      if (const auto failed = solver::first_failed_rank(failure, communicator))
+        throw std::invalid_argument("cannot resume the finite-element model from " + checkpoint.string() + ": " +
+                                    failed->second);
+    }
+
     /// Every rank reads the shared file; the first failure, on any rank, is thrown on all.
     SharedModelState read_shared_state(const fs::path &checkpoint, MPI_Comm communicator)
     {
@@ -113,10 +122,7 @@ namespace penetrator::impact
         {
           failure = error.what();
         }
-      for (const std::string &message : dealii::Utilities::MPI::all_gather(communicator, failure))
-        if (!message.empty())
-          throw std::invalid_argument("cannot resume the finite-element model from " + checkpoint.string() +
-                                      ": " + message);
+      throw_if_resume_failed(failure, checkpoint, communicator);
       return state;
     }
 
@@ -137,10 +143,7 @@ namespace penetrator::impact
 
     std::ifstream in(rank_file(checkpoint, communicator), std::ios::binary);
     const std::string failure = in ? std::string() : "cannot open " + rank_file(checkpoint, communicator).string();
-    for (const std::string &message : dealii::Utilities::MPI::all_gather(communicator, failure))
-      if (!message.empty())
-        throw std::invalid_argument("cannot resume the finite-element model from " + checkpoint.string() + ": " +
-                                    message);
+    throw_if_resume_failed(failure, checkpoint, communicator);
     // Both loads are collective and refuse on every rank alike.
     impl->soil->load_state(in);
     impl->contact->load_state(in);
@@ -174,8 +177,7 @@ namespace penetrator::impact
       {
         failure = error.what();
       }
-    for (const std::string &message : dealii::Utilities::MPI::all_gather(m.communicator, failure))
-      if (!message.empty())
-        throw std::runtime_error("writing the checkpoint failed: " + message);
+    if (const auto failed = solver::first_failed_rank(failure, m.communicator))
+      throw std::runtime_error("writing the checkpoint failed: " + failed->second);
   }
 } // namespace penetrator::impact

@@ -12,6 +12,7 @@
 #include "impact/run_parameters.h"
 #include "impact/tee_stream.h"
 #include "solver/atomic_file.h"
+#include "solver/rank_failure.h"
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
@@ -103,9 +104,8 @@ namespace
       {
         failure = error.what();
       }
-    for (const std::string &message : dealii::Utilities::MPI::all_gather(communicator, failure))
-      if (!message.empty())
-        throw std::invalid_argument(message);
+    if (const auto failed = solver::first_failed_rank(failure, communicator))
+      throw std::invalid_argument(failed->second);
     if (dealii::Utilities::MPI::min(checkpoint.number, communicator) !=
         dealii::Utilities::MPI::max(checkpoint.number, communicator))
       throw std::invalid_argument("the MPI ranks see different newest checkpoints in '" + run_directory +

@@ -13,6 +13,7 @@ add_project_library(solver
     penetrator_contact.cc
     penetrator_surface_output.cc
     plastic_zone.cc
+    rank_failure.cc
     state_transfer.cc
   DEPENDS
     geometry

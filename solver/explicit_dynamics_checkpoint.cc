@@ -8,6 +8,7 @@
 #include "materials/objective_rotation.h"
 #include "solver/atomic_file.h"
 #include "solver/binary_record.h"
+#include "solver/rank_failure.h"
 
 #include <algorithm>
 #include <array>
@@ -118,11 +119,9 @@ namespace penetrator::solver
     /// Throws on every rank the message of the first rank that failed, if any did.
     void throw_if_any_rank_failed(const std::string &failure, const MPI_Comm communicator)
     {
-      const std::vector<std::string> failures = Utilities::MPI::all_gather(communicator, failure);
-      for (unsigned int rank = 0; rank < failures.size(); ++rank)
-        if (!failures[rank].empty())
-          throw std::invalid_argument("cannot load the engine state of rank " + std::to_string(rank) + ": " +
-                                      failures[rank]);
+      if (const auto failed = first_failed_rank(failure, communicator))
+        throw std::invalid_argument("cannot load the engine state of rank " + std::to_string(failed->first) +
+                                    ": " + failed->second);
     }
 
     template <int dim, typename Vectors>

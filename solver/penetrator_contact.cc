@@ -4,6 +4,7 @@
 #include "geometry/parameter_check.h"
 #include "geometry/rigid_surface_query.h"
 #include "solver/binary_record.h"
+#include "solver/rank_failure.h"
 
 #include <algorithm>
 #include <array>
@@ -748,11 +749,9 @@ namespace penetrator::solver
       {
         failure = error.what();
       }
-    const std::vector<std::string> failures = dealii::Utilities::MPI::all_gather(m.communicator, failure);
-    for (unsigned int rank = 0; rank < failures.size(); ++rank)
-      if (!failures[rank].empty())
-        throw std::invalid_argument("cannot load the contact state of rank " + std::to_string(rank) + ": " +
-                                    failures[rank]);
+    if (const auto failed = first_failed_rank(failure, m.communicator))
+      throw std::invalid_argument("cannot load the contact state of rank " + std::to_string(failed->first) +
+                                  ": " + failed->second);
   }
 
   template <int dim>

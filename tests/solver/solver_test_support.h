@@ -3,6 +3,7 @@
 #include "materials/mohr_coulomb_parameters.h"
 #include "solver/explicit_dynamics_parameters.h"
 
+#include <algorithm>
 #include <cmath>
 #include <deal.II/base/point.h>
 #include <deal.II/grid/grid_generator.h>
@@ -25,6 +26,18 @@ namespace penetrator::solver::testing
     soil.friction_angle = 30.0 * M_PI / 180.0;
     soil.dilatancy_angle = 0.0;
     return soil;
+  }
+
+  /// Root-mean-square difference of two histories over the root-mean-square of the first.
+  inline double relative_difference(const std::vector<double> &a, const std::vector<double> &b)
+  {
+    double difference = 0.0, scale = 0.0;
+    for (unsigned int k = 0; k < std::min(a.size(), b.size()); ++k)
+      {
+        difference += (a[k] - b[k]) * (a[k] - b[k]);
+        scale += a[k] * a[k];
+      }
+    return std::sqrt(difference / scale);
   }
 
   inline double p_wave_modulus()

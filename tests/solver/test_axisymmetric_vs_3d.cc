@@ -94,17 +94,6 @@ namespace
     return record(engine);
   }
 
-  /// Root-mean-square difference of two histories over the root-mean-square of the first.
-  double relative_difference(const std::vector<double> &a, const std::vector<double> &b)
-  {
-    double difference = 0.0, scale = 0.0;
-    for (unsigned int k = 0; k < std::min(a.size(), b.size()); ++k)
-      {
-        difference += (a[k] - b[k]) * (a[k] - b[k]);
-        scale += a[k] * a[k];
-      }
-    return std::sqrt(difference / scale);
-  }
 } // namespace
 
 TEST(AxisymmetricVs3D, SameProblemAgreesWithinDiscretisationError)
@@ -112,8 +101,8 @@ TEST(AxisymmetricVs3D, SameProblemAgreesWithinDiscretisationError)
   const Histories coarse = axisymmetric(4), fine = axisymmetric(8), solid = three_dimensional();
   const double input_discretisation = std::abs(coarse.energy_input - fine.energy_input) / fine.energy_input;
   const double input_difference = std::abs(solid.energy_input - coarse.energy_input) / coarse.energy_input;
-  const double kinetic_discretisation = relative_difference(fine.kinetic, coarse.kinetic);
-  const double kinetic_difference = relative_difference(coarse.kinetic, solid.kinetic);
+  const double kinetic_discretisation = support::relative_difference(fine.kinetic, coarse.kinetic);
+  const double kinetic_difference = support::relative_difference(coarse.kinetic, solid.kinetic);
   std::printf("energy input: axi h vs h/2 %.4f, 3D vs axi h %.2e; kinetic history: axi h vs h/2 %.4f, "
               "3D vs axi h %.4f\n",
               input_discretisation, input_difference, kinetic_discretisation, kinetic_difference);

@@ -12,6 +12,7 @@
 #include "impact/parameter_file.h"
 #include "impact/run_parameters.h"
 #include "tests/solver/solver_level_blows.h"
+#include "tests/solver/solver_test_support.h"
 #include "tests/solver/test_contact_support.h"
 
 #include <algorithm>
@@ -26,6 +27,7 @@
 namespace
 {
   using namespace penetrator;
+  using penetrator::solver::testing::relative_difference;
   using penetrator::solver::testing::SolverBlowRecord;
   using penetrator::solver::testing::SolverLevelBlows;
 
@@ -43,18 +45,6 @@ namespace
     run.mesh.size_near_axis /= 2.0;
     run.mesh.size_far_away /= 2.0;
     return run;
-  }
-
-  /// Root-mean-square difference of two histories over the root-mean-square of the first.
-  double relative_difference(const std::vector<double> &a, const std::vector<double> &b)
-  {
-    double difference = 0.0, scale = 0.0;
-    for (unsigned int k = 0; k < std::min(a.size(), b.size()); ++k)
-      {
-        difference += (a[k] - b[k]) * (a[k] - b[k]);
-        scale += a[k] * a[k];
-      }
-    return std::sqrt(difference / scale);
   }
 
   double seconds_since(const std::chrono::steady_clock::time_point start)
