@@ -43,12 +43,11 @@ function(add_project_executable name)
   target_link_libraries(${name} ${ARG_DEPENDS})
 endfunction()
 
-# Dependency order: geometry and materials depend on no other project folder,
-# solver on both, impact on all three.
-foreach(component geometry materials solver impact)
-  if(EXISTS ${PROJECT_SOURCE_DIR}/${component}/CMakeLists.txt)
-    add_subdirectory(${component})
-  endif()
+# Dependency order (docs/design.md): base <- geometry, materials <- solver <-
+# blow_sequence <- app; closed_form needs only base, the nose profile and the
+# soil coefficients; plots only base.
+foreach(component base geometry materials solver closed_form plots blow_sequence app benchmarks)
+  add_subdirectory(${component})
 endforeach()
 
 add_subdirectory(tests)

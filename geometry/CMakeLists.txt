@@ -8,27 +8,23 @@ if(NOT GMSH_INCLUDE_DIR OR NOT GMSH_LIBRARY)
     "or set GMSH_INCLUDE_DIR and GMSH_LIBRARY.")
 endif()
 
+# The nose profile alone, for the closed-form model, which needs no mesh.
+add_project_library(nose_profile SOURCES concave_arc_nose.cc)
+
 add_project_library(geometry
   SOURCES
     axial_clearance.cc
     contact_boundary_snap.cc
-    concave_arc_nose.cc
     gmsh_node_table.cc
     gmsh_session.cc
-    parameter_check.cc
     penetrator_surface_mesh.cc
     revolved_surface.cc
     rigid_surface.cc
     soil_domain.cc
     soil_mesh.cc
-    mesh_quality.cc)
+    mesh_quality.cc
+  DEPENDS
+    base
+    nose_profile)
 target_include_directories(geometry PRIVATE ${GMSH_INCLUDE_DIR})
 target_link_libraries(geometry ${GMSH_LIBRARY})
-
-add_project_executable(benchmark_rigid_surface
-  SOURCES benchmark_rigid_surface.cc
-  DEPENDS geometry)
-
-add_project_executable(soil_mesh_report
-  SOURCES soil_mesh_report.cc
-  DEPENDS geometry)

@@ -5,7 +5,7 @@
 namespace penetrator::geometry
 {
   /**
-   * The concave arc-shaped nose of CLOSED_FORM.md section 1: a circular arc of
+   * The concave arc-shaped nose of docs/closed_form_model.md section 1: a circular arc of
    * radius S = 2 psi R, tangent to the axis at the tip, meeting the
    * cylindrical shell of radius R at the shoulder.
    *

@@ -1,8 +1,8 @@
 #include "geometry/penetrator_surface_mesh.h"
 
+#include "base/parameter_range_check.h"
 #include "geometry/gmsh_node_table.h"
 #include "geometry/gmsh_session.h"
-#include "geometry/parameter_check.h"
 
 #include <cmath>
 #include <gmsh.h>
@@ -18,8 +18,8 @@ namespace penetrator::geometry
     void check_surface_mesh_size(const PenetratorShape &shape, const double mesh_size)
     {
       const double l = shape.nose.length();
-      require_in_range(mesh_size > 0.0 && mesh_size <= l, "Mesh/Penetrator surface mesh size", mesh_size, "m",
-                       range_text('(', 0.0, l, ']', "m (the nose length)"));
+      base::require_in_range(mesh_size > 0.0 && mesh_size <= l, "Mesh/Penetrator surface mesh size",
+                             mesh_size, "m", base::range_text('(', 0.0, l, ']', "m (the nose length)"));
     }
 
     std::vector<std::array<std::size_t, 2>> gmsh_segments_of_curve(const int curve_tag)
@@ -134,8 +134,8 @@ namespace penetrator::geometry
       : nose(shell_radius, caliber_radius_head)
       , shell_length(total_length - nose.length())
   {
-    require_in_range(shell_length > 0.0, "Penetrator/Total length", total_length, "m",
-                     range_text('(', nose.length(), INFINITY, ')', "m (beyond the nose length)"));
+    base::require_in_range(shell_length > 0.0, "Penetrator/Total length", total_length, "m",
+                           base::range_text('(', nose.length(), INFINITY, ')', "m (beyond the nose length)"));
   }
 
   PenetratorBoundaryMesh<2> mesh_penetrator_meridian(const PenetratorShape &shape, const double mesh_size)

@@ -9,7 +9,7 @@
 namespace penetrator::geometry
 {
   /**
-   * The rigid penetrator: the concave-arc nose of CLOSED_FORM.md section 1
+   * The rigid penetrator: the concave-arc nose of docs/closed_form_model.md section 1
    * followed by a cylindrical shell of radius R and length L, closed by a flat
    * top. Its own frame has the tip at the origin and the axis as the last
    * coordinate, pointing from the tip to the top.

@@ -1,6 +1,6 @@
 #include "geometry/soil_domain.h"
 
-#include "geometry/parameter_check.h"
+#include "base/parameter_range_check.h"
 
 #include <algorithm>
 #include <cmath>
@@ -39,12 +39,15 @@ namespace penetrator::geometry
 
   void SoilDomain::check(const double penetrator_shell_radius) const
   {
-    require_in_range(guide_rod_radius >= 0.0 && guide_rod_radius < penetrator_shell_radius,
-                     "Soil domain/Guide-rod radius", guide_rod_radius, "m",
-                     range_text('[', 0.0, penetrator_shell_radius, ')', "m (below the shell radius)"));
-    require_in_range(outer_radius > guide_rod_radius, "Soil domain/Outer radius", outer_radius, "m",
-                     range_text('(', guide_rod_radius, INFINITY, ')', "m (beyond the guide rod)"));
-    require_in_range(depth > 0.0, "Soil domain/Depth", depth, "m", range_text('(', 0.0, INFINITY, ')', "m"));
+    base::require_in_range(
+        guide_rod_radius >= 0.0 && guide_rod_radius < penetrator_shell_radius, "Soil domain/Guide-rod radius",
+        guide_rod_radius, "m",
+        base::range_text('[', 0.0, penetrator_shell_radius, ')', "m (below the shell radius)"));
+    base::require_in_range(
+        outer_radius > guide_rod_radius, "Soil domain/Outer radius", outer_radius, "m",
+        base::range_text('(', guide_rod_radius, INFINITY, ')', "m (beyond the guide rod)"));
+    base::require_in_range(depth > 0.0, "Soil domain/Depth", depth, "m",
+                           base::range_text('(', 0.0, INFINITY, ')', "m"));
   }
 
   void SoilMeshParameters::declare_parameters(dealii::ParameterHandler &prm)
@@ -90,17 +93,19 @@ namespace penetrator::geometry
   void SoilMeshParameters::check(const double width, const double height) const
   {
     const double largest = std::min(width, height);
-    require_in_range(size_far_away > 0.0 && size_far_away <= largest, "Mesh/Size far away", size_far_away,
-                     "m", range_text('(', 0.0, largest, ']', "m (the domain's smaller extent)"));
-    require_in_range(size_near_axis > 0.0 && size_near_axis <= size_far_away, "Mesh/Size near the axis",
-                     size_near_axis, "m", range_text('(', 0.0, size_far_away, ']', "m (Size far away)"));
-    require_in_range(fine_zone_width >= 0.0, "Mesh/Fine zone width", fine_zone_width, "m",
-                     range_text('[', 0.0, INFINITY, ')', "m"));
-    require_in_range(fine_zone_depth >= 0.0, "Mesh/Fine zone depth", fine_zone_depth, "m",
-                     range_text('[', 0.0, INFINITY, ')', "m"));
-    require_in_range(grading_length > 0.0, "Mesh/Grading length", grading_length, "m",
-                     range_text('(', 0.0, INFINITY, ')', "m"));
-    require_in_range(penetrator_surface_size > 0.0, "Mesh/Penetrator surface mesh size",
-                     penetrator_surface_size, "m", range_text('(', 0.0, INFINITY, ')', "m"));
+    base::require_in_range(size_far_away > 0.0 && size_far_away <= largest, "Mesh/Size far away",
+                           size_far_away, "m",
+                           base::range_text('(', 0.0, largest, ']', "m (the domain's smaller extent)"));
+    base::require_in_range(size_near_axis > 0.0 && size_near_axis <= size_far_away, "Mesh/Size near the axis",
+                           size_near_axis, "m",
+                           base::range_text('(', 0.0, size_far_away, ']', "m (Size far away)"));
+    base::require_in_range(fine_zone_width >= 0.0, "Mesh/Fine zone width", fine_zone_width, "m",
+                           base::range_text('[', 0.0, INFINITY, ')', "m"));
+    base::require_in_range(fine_zone_depth >= 0.0, "Mesh/Fine zone depth", fine_zone_depth, "m",
+                           base::range_text('[', 0.0, INFINITY, ')', "m"));
+    base::require_in_range(grading_length > 0.0, "Mesh/Grading length", grading_length, "m",
+                           base::range_text('(', 0.0, INFINITY, ')', "m"));
+    base::require_in_range(penetrator_surface_size > 0.0, "Mesh/Penetrator surface mesh size",
+                           penetrator_surface_size, "m", base::range_text('(', 0.0, INFINITY, ')', "m"));
   }
 } // namespace penetrator::geometry

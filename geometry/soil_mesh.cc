@@ -1,8 +1,8 @@
 #include "geometry/soil_mesh.h"
 
+#include "base/parameter_range_check.h"
 #include "geometry/gmsh_node_table.h"
 #include "geometry/gmsh_session.h"
-#include "geometry/parameter_check.h"
 
 #include <cmath>
 #include <deal.II/base/mpi.h>
@@ -286,8 +286,9 @@ namespace penetrator::geometry
                                          const double penetrator_shell_radius)
   {
     domain.check(penetrator_shell_radius);
-    require_in_range(domain.guide_rod_radius > 0.0, "Soil domain/Guide-rod radius", domain.guide_rod_radius,
-                     "m", range_text('(', 0.0, penetrator_shell_radius, ')', "m for the 3D soil mesh"));
+    base::require_in_range(
+        domain.guide_rod_radius > 0.0, "Soil domain/Guide-rod radius", domain.guide_rod_radius, "m",
+        base::range_text('(', 0.0, penetrator_shell_radius, ')', "m for the 3D soil mesh"));
     const SoilOutline outline = rectangle_outline(domain);
     mesh_parameters.check(domain.outer_radius - domain.guide_rod_radius, domain.depth);
 

@@ -1,3 +1,6 @@
+# The soil-mechanics coefficients alone, for the closed-form model.
+add_project_library(soil_mechanics_coefficients SOURCES soil_mechanics_coefficients.cc)
+
 add_project_library(materials
   SOURCES
     mohr_coulomb.cc
@@ -5,11 +8,5 @@ add_project_library(materials
     mohr_coulomb_return.cc
     objective_rotation.cc
     single_point_driver.cc
-    soil_mechanics_coefficients.cc)
-
-add_project_executable(benchmark_mohr_coulomb
-  SOURCES
-    benchmark_mohr_coulomb.cc
   DEPENDS
-    materials)
-set_target_properties(benchmark_mohr_coulomb PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+    soil_mechanics_coefficients)

@@ -6,7 +6,7 @@ namespace penetrator::materials
 {
   /**
    * The constants of the elastic–perfectly plastic Mohr–Coulomb soil, in SI
-   * units and radians; the defaults are the reference soil of DESIGN.md. The lead's `Soil` parameter
+   * units and radians; the defaults are the reference soil of docs/design.md. The lead's `Soil` parameter
    * subsection fills this struct (in degrees there); this folder declares no parameter entries.
    */
   struct MohrCoulombParameters

@@ -5,7 +5,7 @@ namespace penetrator::materials
   /**
    * Dimensionless coefficients of classical soil mechanics for a
    * Mohr–Coulomb soil with friction angle phi in radians, 0 <= phi < pi/2
-   * (CLOSED_FORM.md section 2).
+   * (docs/closed_form_model.md section 2).
    */
 
   /** Rankine passive earth-pressure coefficient Kp = tan^2(pi/4 + phi/2). */

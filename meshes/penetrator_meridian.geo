@@ -1,5 +1,5 @@
 // Meridian (r, z) of the penetrator for axisymmetric runs: the concave-arc
-// nose of CLOSED_FORM.md section 1, the cylindrical shell and the flat top.
+// nose of docs/closed_form_model.md section 1, the cylindrical shell and the flat top.
 // Same shape as geometry/penetrator_surface_mesh.cc builds with the gmsh API.
 //   gmsh penetrator_meridian.geo -1 -setnumber psi 3 -setnumber h 0.001
 // Units: m. Tip at the origin, r along x, the axis z along y.

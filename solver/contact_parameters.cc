@@ -1,6 +1,6 @@
 #include "solver/contact_parameters.h"
 
-#include "geometry/parameter_check.h"
+#include "base/parameter_range_check.h"
 
 #include <deal.II/base/parameter_handler.h>
 #include <sstream>
@@ -40,12 +40,12 @@ namespace penetrator::solver
 
   void ContactParameters::check() const
   {
-    geometry::require_in_range(penalty_factor > 0.0, "Contact/Penalty factor", penalty_factor, "",
-                               "(0, 1 / f^2 - 1], f = Time stepping/CFL safety factor");
-    geometry::require_in_range(tangential_penalty_ratio > 0.0 && tangential_penalty_ratio <= 1.0,
-                               "Contact/Tangential penalty ratio", tangential_penalty_ratio, "", "(0, 1]");
-    geometry::require_in_range(initial_penetration_tolerance >= 0.0, "Contact/Initial penetration tolerance",
-                               initial_penetration_tolerance, "m", "[0, inf) m");
+    base::require_in_range(penalty_factor > 0.0, "Contact/Penalty factor", penalty_factor, "",
+                           "(0, 1 / f^2 - 1], f = Time stepping/CFL safety factor");
+    base::require_in_range(tangential_penalty_ratio > 0.0 && tangential_penalty_ratio <= 1.0,
+                           "Contact/Tangential penalty ratio", tangential_penalty_ratio, "", "(0, 1]");
+    base::require_in_range(initial_penetration_tolerance >= 0.0, "Contact/Initial penetration tolerance",
+                           initial_penetration_tolerance, "m", "[0, inf) m");
   }
 
   void ContactParameters::check_stability(const double cfl_safety_factor) const
@@ -56,7 +56,7 @@ namespace penetrator::solver
           << "] (1 / f^2 - 1 for Time stepping/CFL safety factor f = " << cfl_safety_factor
           << "; a larger penalty makes the time step unstable)";
     // The bound itself, as a user computes it, may differ from ours in the last digit.
-    geometry::require_in_range(penalty_factor > 0.0 && penalty_factor <= largest * (1.0 + 1e-12),
-                               "Contact/Penalty factor", penalty_factor, "", range.str());
+    base::require_in_range(penalty_factor > 0.0 && penalty_factor <= largest * (1.0 + 1e-12),
+                           "Contact/Penalty factor", penalty_factor, "", range.str());
   }
 } // namespace penetrator::solver

@@ -34,7 +34,7 @@ namespace penetrator::solver
    * the last coordinate.
    * Gravity acts in -z.
    *
-   * One step (DESIGN.md): half-step velocities and new positions; at every
+   * One step (docs/finite_element_model.md, One explicit step): half-step velocities and new positions; at every
    * quadrature point of the new configuration the increment gradient, the
    * Mohr-Coulomb update and the internal force; external nodal forces
    * (tractions, a hook for contact); accelerations from the lumped mass;
@@ -222,7 +222,8 @@ namespace penetrator::solver
     };
     void for_each_cell_state(const std::function<void(const CellState &)> &visit) const;
 
-    /// Elastic energy stored in the soil, sum of 1/2 sigma : C^{-1} : sigma dV over the points (J). Collective.
+    /// Elastic energy stored in the soil, sum of 1/2 sigma : C^{-1} : sigma dV over the points (J).
+    /// Collective.
     double stored_elastic_energy() const;
     /// Mass of the soil (kg; axisymmetric: of the whole body of revolution). Collective.
     double total_mass() const;
@@ -270,7 +271,7 @@ namespace penetrator::solver
      * yet summed over the ranks, the elastic-energy reference, the drive's
      * reaction and the output series written so far. Not collective: every
      * rank writes its own stream, e.g. engine_rank_R.bin of a checkpoint
-     * (CheckpointWriter). Tractions, the nodal-force callback and the drive are
+     * (base::CheckpointWriter). Tractions, the nodal-force callback and the drive are
      * code, not state: the caller installs them again before load_state().
      */
     void save_state(std::ostream &out) const;

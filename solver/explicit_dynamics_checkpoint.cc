@@ -1,14 +1,11 @@
-#include "solver/explicit_dynamics_implementation.h"
-
-#include "solver/order_independent_sum.h"
-
-#include "geometry/parameter_check.h"
-
+#include "base/atomic_file.h"
+#include "base/binary_record.h"
+#include "base/parameter_range_check.h"
+#include "base/rank_failure.h"
 #include "materials/mohr_coulomb.h"
 #include "materials/objective_rotation.h"
-#include "solver/atomic_file.h"
-#include "solver/binary_record.h"
-#include "solver/rank_failure.h"
+#include "solver/explicit_dynamics_implementation.h"
+#include "solver/order_independent_sum.h"
 
 #include <algorithm>
 #include <array>
@@ -57,7 +54,7 @@ namespace penetrator::solver
       std::uint64_t mesh, parameters, constraints;
       std::uint64_t n_tractions, has_nodal_force_callback, n_driven_dofs;
 
-      void write(BinaryWriter &out) const
+      void write(base::BinaryWriter &out) const
       {
         for (const std::uint32_t v : {dim, n_ranks, rank})
           out.value(v);
@@ -68,7 +65,7 @@ namespace penetrator::solver
 
       static StateSignature read(const std::string &bytes)
       {
-        BinaryReader in(bytes, "the engine state's signature");
+        base::BinaryReader in(bytes, "the engine state's signature");
         StateSignature s;
         for (std::uint32_t *v : {&s.dim, &s.n_ranks, &s.rank})
           *v = in.value<std::uint32_t>();
@@ -119,7 +116,7 @@ namespace penetrator::solver
     /// Throws on every rank the message of the first rank that failed, if any did.
     void throw_if_any_rank_failed(const std::string &failure, const MPI_Comm communicator)
     {
-      if (const auto failed = first_failed_rank(failure, communicator))
+      if (const auto failed = base::first_failed_rank(failure, communicator))
         throw std::invalid_argument("cannot load the engine state of rank " + std::to_string(failed->first) +
                                     ": " + failed->second);
     }
@@ -136,7 +133,7 @@ namespace penetrator::solver
     }
 
     template <int dim, typename Vectors>
-    void read_flattened(BinaryReader &in, Vectors &values)
+    void read_flattened(base::BinaryReader &in, Vectors &values)
     {
       std::vector<double> flat(values.size() * dim);
       in.array(flat.data(), flat.size());
@@ -158,7 +155,7 @@ namespace penetrator::solver
     signature.n_owned_dofs = m.n_owned_dofs;
     signature.n_quadrature_points = m.states.size();
 
-    Fingerprint mesh;
+    base::Fingerprint mesh;
     for (unsigned int i = 0; i < m.n_owned_dofs; ++i)
       {
         mesh.add<std::uint64_t>(m.partitioner->local_to_global(i));
@@ -168,7 +165,7 @@ namespace penetrator::solver
     mesh.add(m.reference_volume);
     signature.mesh = mesh.value();
 
-    Fingerprint parameters;
+    base::Fingerprint parameters;
     for (const double value : {m.parameters.density, m.parameters.gravity, m.parameters.cfl_safety_factor,
                                m.parameters.linear_bulk_viscosity, m.parameters.quadratic_bulk_viscosity})
       parameters.add(value);
@@ -185,7 +182,7 @@ namespace penetrator::solver
             parameters.add(block[i][j]);
     signature.parameters = parameters.value();
 
-    Fingerprint constraints;
+    base::Fingerprint constraints;
     constraints.add(m.constrained);
     std::size_t n_driven_dofs = 0;
     for (const auto &drive : m.drives)
@@ -198,7 +195,7 @@ namespace penetrator::solver
     signature.has_nodal_force_callback = static_cast<bool>(m.nodal_force_callback);
     signature.n_driven_dofs = n_driven_dofs;
 
-    BinaryWriter out;
+    base::BinaryWriter out;
     signature.write(out);
     return out.bytes();
   }
@@ -207,12 +204,12 @@ namespace penetrator::solver
   void ExplicitDynamics<dim>::save_state(std::ostream &stream) const
   {
     const Implementation &m = *impl;
-    BinaryWriter out;
+    base::BinaryWriter out;
     out.string(state_signature());
 
-    for (const double value : {m.current_time, m.previous_time_step, m.stable_step, m.local_elastic_energy,
-                               m.local_plastic_work, m.local_viscous_work, m.pending_absorbed_energy,
-                               m.pending_step_change_energy, m.local_damping})
+    for (const double value :
+         {m.current_time, m.previous_time_step, m.stable_step, m.local_elastic_energy, m.local_plastic_work,
+          m.local_viscous_work, m.pending_absorbed_energy, m.pending_step_change_energy, m.local_damping})
       out.value(value);
     for (const auto &drive : m.drives)
       out.value(drive.reaction);
@@ -263,7 +260,7 @@ namespace penetrator::solver
     const std::vector<char> xdmf = Utilities::pack(m.xdmf_entries, false);
     out.string(std::string(xdmf.begin(), xdmf.end()));
 
-    write_record(stream, engine_state_kind, engine_state_version, out.bytes());
+    base::write_record(stream, engine_state_kind, engine_state_version, out.bytes());
   }
 
   template <int dim>
@@ -274,8 +271,8 @@ namespace penetrator::solver
     std::string payload, failure;
     try
       {
-        payload = read_record(stream, engine_state_kind, engine_state_version);
-        BinaryReader signature_reader(payload, "the " + engine_state_kind);
+        payload = base::read_record(stream, engine_state_kind, engine_state_version);
+        base::BinaryReader signature_reader(payload, "the " + engine_state_kind);
         failure = signature_mismatch(signature_reader.string(), state_signature());
       }
     catch (const std::exception &error)
@@ -287,7 +284,7 @@ namespace penetrator::solver
     // Only a program error (a writer and reader of the same version that disagree) can fail here.
     try
       {
-        BinaryReader in(payload, "the " + engine_state_kind);
+        base::BinaryReader in(payload, "the " + engine_state_kind);
         in.string();
         for (double *value : {&m.current_time, &m.previous_time_step, &m.stable_step, &m.local_elastic_energy,
                               &m.local_plastic_work, &m.local_viscous_work, &m.pending_absorbed_energy,
@@ -297,12 +294,10 @@ namespace penetrator::solver
           drive.reaction = in.value<double>();
         m.steps = in.value<std::uint32_t>();
         EnergyBalance &e = m.energy;
-        for (double *value :
-             {&e.kinetic, &e.initial_kinetic, &e.internal_work, &e.elastic_energy_change,
-              &e.plastic_dissipation, &e.viscous_dissipation, &e.absorbed, &e.damping_work,
-              &e.boundary_spring_energy,
-              &e.gravity_work, &e.held_load_work, &e.support_work, &e.external_work, &e.step_change_energy,
-              &e.remeshing_energy})
+        for (double *value : {&e.kinetic, &e.initial_kinetic, &e.internal_work, &e.elastic_energy_change,
+                              &e.plastic_dissipation, &e.viscous_dissipation, &e.absorbed, &e.damping_work,
+                              &e.boundary_spring_energy, &e.gravity_work, &e.held_load_work, &e.support_work,
+                              &e.external_work, &e.step_change_energy, &e.remeshing_energy})
           *value = in.value<double>();
 
         for (auto *vector : {&m.displacement, &m.velocity, &m.internal_force, &m.external_force})

@@ -1,13 +1,10 @@
-#include "solver/explicit_dynamics_implementation.h"
-
-#include "solver/order_independent_sum.h"
-
-#include "geometry/parameter_check.h"
-
+#include "base/atomic_file.h"
+#include "base/binary_record.h"
+#include "base/parameter_range_check.h"
 #include "materials/mohr_coulomb.h"
 #include "materials/objective_rotation.h"
-#include "solver/atomic_file.h"
-#include "solver/binary_record.h"
+#include "solver/explicit_dynamics_implementation.h"
+#include "solver/order_independent_sum.h"
 
 #include <algorithm>
 #include <array>
@@ -142,18 +139,21 @@ namespace penetrator::solver
           << "frame,time_s,kinetic_J,internal_work_J,elastic_energy_change_J,plastic_dissipation_J,"
              "viscous_dissipation_J,unattributed_internal_work_J,absorbed_J,damping_work_J,"
              "boundary_spring_energy_J,"
-             "gravity_work_J,held_load_work_J,support_work_J,external_work_J,step_change_energy_J,residual_J\n";
+             "gravity_work_J,held_load_work_J,support_work_J,external_work_J,step_change_energy_J,residual_"
+             "J\n";
     m.energy_table << frame << ',' << m.current_time << ',' << e.kinetic << ',' << e.internal_work << ','
                    << e.elastic_energy_change << ',' << e.plastic_dissipation << ',' << e.viscous_dissipation
                    << ',' << e.unattributed_internal_work() << ',' << e.absorbed << ',' << e.damping_work
-                   << ',' << e.boundary_spring_energy << ',' << e.gravity_work << ',' << e.held_load_work << ','
-                   << e.support_work << ',' << e.external_work << ',' << e.step_change_energy << ',' << e.residual() << '\n';
+                   << ',' << e.boundary_spring_energy << ',' << e.gravity_work << ',' << e.held_load_work
+                   << ',' << e.support_work << ',' << e.external_work << ',' << e.step_change_energy << ','
+                   << e.residual() << '\n';
     if (Utilities::MPI::this_mpi_process(m.communicator) == 0)
       {
-        write_file_atomically(directory + "/" + basename + ".pvd",
-                              [&](std::ostream &out) { DataOutBase::write_pvd_record(out, m.pvd_records); });
-        write_file_atomically(directory + "/" + basename + "_energy.csv",
-                              [&](std::ostream &out) { out << m.energy_table.str(); });
+        base::write_file_atomically(directory + "/" + basename + ".pvd", [&](std::ostream &out) {
+          DataOutBase::write_pvd_record(out, m.pvd_records);
+        });
+        base::write_file_atomically(directory + "/" + basename + "_energy.csv",
+                                    [&](std::ostream &out) { out << m.energy_table.str(); });
       }
 
     // Shared vertices would be merged, and a merged vertex keeps the value of
@@ -167,7 +167,8 @@ namespace penetrator::solver
     data_out.write_xdmf_file(m.xdmf_entries, directory + "/" + basename + ".xdmf", m.communicator);
   }
 
-
-  template void ExplicitDynamics<2>::write_output(const std::string &, const std::string &, unsigned int, double);
-  template void ExplicitDynamics<3>::write_output(const std::string &, const std::string &, unsigned int, double);
+  template void ExplicitDynamics<2>::write_output(const std::string &, const std::string &, unsigned int,
+                                                  double);
+  template void ExplicitDynamics<3>::write_output(const std::string &, const std::string &, unsigned int,
+                                                  double);
 } // namespace penetrator::solver

@@ -1,6 +1,6 @@
 #include "solver/explicit_dynamics_parameters.h"
 
-#include "geometry/parameter_check.h"
+#include "base/parameter_range_check.h"
 
 #include <algorithm>
 #include <deal.II/base/parameter_handler.h>
@@ -37,18 +37,18 @@ namespace penetrator::solver
     using dealii::Patterns::Integer;
     using dealii::Patterns::List;
     prm.enter_subsection("Time stepping");
-    prm.declare_entry("CFL safety factor", geometry::default_value_text(defaults.cfl_safety_factor),
+    prm.declare_entry("CFL safety factor", base::default_value_text(defaults.cfl_safety_factor),
                       Double(0.0, 1.0),
                       "Time step as a fraction of the central-difference stability limit, estimated at "
                       "every quadrature point of the current mesh from the P-wave speed and the size of the "
                       "strain-displacement operator (the in-plane gradients and, in axisymmetry, the hoop "
                       "term N/r); dimensionless, in (0, 1].");
-    prm.declare_entry("Linear bulk viscosity", geometry::default_value_text(defaults.linear_bulk_viscosity),
+    prm.declare_entry("Linear bulk viscosity", base::default_value_text(defaults.linear_bulk_viscosity),
                       Double(0.0),
                       "Coefficient of the bulk viscosity pressure linear in the volumetric strain rate; "
                       "dimensionless, >= 0 (0 switches it off).");
-    prm.declare_entry("Quadratic bulk viscosity",
-                      geometry::default_value_text(defaults.quadratic_bulk_viscosity), Double(0.0),
+    prm.declare_entry("Quadratic bulk viscosity", base::default_value_text(defaults.quadratic_bulk_viscosity),
+                      Double(0.0),
                       "Coefficient of the bulk viscosity pressure quadratic in the volumetric strain rate; "
                       "dimensionless, >= 0 (0 switches it off).");
     prm.declare_entry("Mean dilatation", defaults.mean_dilatation ? "true" : "false", Bool(),
@@ -72,8 +72,8 @@ namespace penetrator::solver
                       List(Integer(0, 255)),
                       "Comma-separated mesh boundary ids carrying viscous Lysmer-Kuhlemeyer dashpots "
                       "(normal rho c_p, tangential rho c_s) so that waves leave the domain.");
-    prm.declare_entry("Far-field stiffness factor", geometry::default_value_text(defaults.far_field_stiffness_factor),
-                      Double(0.0),
+    prm.declare_entry("Far-field stiffness factor",
+                      base::default_value_text(defaults.far_field_stiffness_factor), Double(0.0),
                       "Springs in parallel with the dashpots of the absorbing boundaries (a viscous-spring "
                       "boundary), so that they carry static load: a dashpot alone lets the soil block creep "
                       "down under the penetrator's weight and each blow's impulse. Per area the springs "
@@ -109,16 +109,17 @@ namespace penetrator::solver
 
   void ExplicitDynamicsParameters::validate() const
   {
-    geometry::require_in_range(cfl_safety_factor > 0.0 && cfl_safety_factor <= 1.0,
-                               "Time stepping/CFL safety factor", cfl_safety_factor, "", "(0, 1]");
-    geometry::require_in_range(linear_bulk_viscosity >= 0.0, "Time stepping/Linear bulk viscosity",
-                               linear_bulk_viscosity, "", "[0, inf)");
-    geometry::require_in_range(quadratic_bulk_viscosity >= 0.0, "Time stepping/Quadratic bulk viscosity",
-                               quadratic_bulk_viscosity, "", "[0, inf)");
-    geometry::require_in_range(far_field_stiffness_factor >= 0.0, "Boundary conditions/Far-field stiffness factor",
-                               far_field_stiffness_factor, "", "[0, inf)");
-    geometry::require_in_range(density > 0.0, "Soil/Density", density, "kg/m^3", "(0, inf) kg/m^3");
-    geometry::require_in_range(gravity >= 0.0, "Environment/Gravity", gravity, "m/s^2", "[0, inf) m/s^2");
+    base::require_in_range(cfl_safety_factor > 0.0 && cfl_safety_factor <= 1.0,
+                           "Time stepping/CFL safety factor", cfl_safety_factor, "", "(0, 1]");
+    base::require_in_range(linear_bulk_viscosity >= 0.0, "Time stepping/Linear bulk viscosity",
+                           linear_bulk_viscosity, "", "[0, inf)");
+    base::require_in_range(quadratic_bulk_viscosity >= 0.0, "Time stepping/Quadratic bulk viscosity",
+                           quadratic_bulk_viscosity, "", "[0, inf)");
+    base::require_in_range(far_field_stiffness_factor >= 0.0,
+                           "Boundary conditions/Far-field stiffness factor", far_field_stiffness_factor, "",
+                           "[0, inf)");
+    base::require_in_range(density > 0.0, "Soil/Density", density, "kg/m^3", "(0, inf) kg/m^3");
+    base::require_in_range(gravity >= 0.0, "Environment/Gravity", gravity, "m/s^2", "[0, inf) m/s^2");
 
     for (const auto *list : {&fixed_boundary_ids, &roller_boundary_ids})
       for (const auto id : *list)

@@ -1,18 +1,14 @@
-#include "solver/penetrator_contact.h"
+#include "solver/penetrator_contact_implementation.h"
 
+#include "base/parameter_range_check.h"
 #include "geometry/axial_clearance.h"
-#include "geometry/parameter_check.h"
 #include "geometry/rigid_surface_query.h"
-#include "solver/binary_record.h"
-#include "solver/rank_failure.h"
 
 #include <algorithm>
 #include <array>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <deal.II/base/mpi.h>
-#include <istream>
-#include <ostream>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -20,9 +16,6 @@
 
 namespace penetrator::solver
 {
-  using dealii::Point;
-  using dealii::Tensor;
-
   namespace
   {
     constexpr double radians_per_degree = 3.14159265358979323846 / 180.0;
@@ -52,105 +45,6 @@ namespace penetrator::solver
     }
   } // namespace
 
-  template <int dim>
-  struct PenetratorContact<dim>::Implementation
-  {
-    Implementation(ExplicitDynamics<dim> &engine, MPI_Comm communicator,
-                   const geometry::RigidSurfaceQuery<dim> &surface, double guide_rod_radius,
-                   const ContactParameters &parameters, double interface_friction_angle,
-                   double cfl_safety_factor, const RigidBody<dim> &body,
-                   const RigidBodyState<dim> &initial_state);
-
-    Tensor<1, dim> free_part(const Tensor<1, dim> &vector) const
-    {
-      Tensor<1, dim> result;
-      for (unsigned int d = 0; d < dim; ++d)
-        if (body.free_directions[d])
-          result[d] = vector[d];
-      return result;
-    }
-
-    double body_kinetic(const double time_step) const
-    {
-      return 0.5 * body.mass * (state.velocity * (state.velocity + time_step * state.acceleration));
-    }
-
-    /// Whether a point (soil frame, lateral offset removed) can lie inside the penetrator's bounding box.
-    bool near_penetrator(const Point<dim> &point) const
-    {
-      for (unsigned int d = 0; d < dim; ++d)
-        {
-          const double coordinate = d + 1 == dim ? point[d] - state.position[d] : point[d];
-          if (coordinate < box_lower[d] || coordinate > box_upper[d])
-            return false;
-        }
-      return true;
-    }
-
-    void update_penalty();
-    void advance_body(double time_step);
-    void throw_if_started_inside(unsigned int n_inside, double deepest) const;
-
-    ExplicitDynamics<dim> &engine;
-    MPI_Comm communicator;
-    const geometry::RigidSurfaceQuery<dim> &surface;
-    double guide_rod_radius;
-    ContactParameters parameters;
-    double friction_coefficient;
-    double cfl_safety_factor;
-    RigidBody<dim> body;
-    RigidBodyState<dim> state;
-    double initial_tip_height;
-
-    double last_time;
-    bool checked_start = false;
-    /// Bounding box of the penetrator in its own frame.
-    Point<dim> box_lower, box_upper;
-
-    /// Per owned node, in the engine's callback order.
-    std::vector<double> masses, normal_stiffness;
-    /// The stiffness and penetration at the last step (penetration 0: not in contact).
-    std::vector<double> applied_stiffness, penetration;
-    std::vector<Tensor<1, dim>> tangential_force, previous_force;
-    /// The guide rod's share of previous_force, for its own work.
-    std::vector<Tensor<1, dim>> previous_rod_force;
-    /// Node positions of the last step, for fly_freely().
-    std::vector<Point<dim>> last_positions;
-
-    Tensor<1, dim> force_on_body;
-    /// Sum over all ranks of the rod's normal forces on the soil nodes at the last step, N.
-    double rod_force = 0.0;
-    double body_damping = 0.0;
-    Tensor<1, dim> body_damping_force;
-    /// 2^-40 of the body's weight at 1 m/s^2 or more (a power of two), N: the resolution of the body's force.
-    double force_quantum;
-    unsigned int n_active = 0;
-    /// This rank's share; summed in energies().
-    double local_friction = 0.0, local_stored = 0.0, local_work_on_soil = 0.0, local_penalty_update = 0.0,
-           local_rod_work = 0.0;
-    /// The body's terms, the same on every rank.
-    ContactEnergies body_energies;
-
-    /// Set by prescribe_axial_velocity(): the body moves at its velocity whatever the force.
-    bool velocity_prescribed = false;
-    /// The force on the body at the previous step, for the drive's midpoint-rule work.
-    Tensor<1, dim> drive_previous_force;
-
-    /**
-     * With a prescribed velocity, at the end of apply(): books the drive's
-     * work over the step's @p displacement (the force that cancels contact
-     * and weight) and cancels the acceleration. Nothing for a free body.
-     */
-    void hold_prescribed_velocity(const Tensor<1, dim> &displacement)
-    {
-      if (!velocity_prescribed)
-        return;
-      body_energies.drive_work -= 0.5 * ((drive_previous_force + force_on_body) * displacement) -
-                                  body.mass * body.gravity * displacement[dim - 1];
-      drive_previous_force = force_on_body;
-      state.acceleration = Tensor<1, dim>();
-    }
-  };
 
   template <int dim>
   PenetratorContact<dim>::Implementation::Implementation(
@@ -172,17 +66,17 @@ namespace penetrator::solver
       , force_quantum(std::ldexp(1.0, std::ilogb(body.mass * std::max(body.gravity, 1.0)) - 40))
   {
     parameters.check();
-    geometry::require_in_range(cfl_safety_factor > 0.0 && cfl_safety_factor <= 1.0,
-                               "Time stepping/CFL safety factor", cfl_safety_factor, "", "(0, 1]");
+    base::require_in_range(cfl_safety_factor > 0.0 && cfl_safety_factor <= 1.0,
+                           "Time stepping/CFL safety factor", cfl_safety_factor, "", "(0, 1]");
     parameters.check_stability(cfl_safety_factor);
-    geometry::require_in_range(interface_friction_angle >= 0.0 && interface_friction_angle < M_PI / 2.0,
-                               "Soil/Interface friction angle", interface_friction_angle / radians_per_degree,
-                               "deg", "[0, 90) deg");
-    geometry::require_in_range(guide_rod_radius >= 0.0, "Soil domain/Guide-rod radius", guide_rod_radius, "m",
-                               "[0, inf) m");
-    geometry::require_in_range(body.mass > 0.0, "Penetrator/Mass", body.mass, "kg", "(0, inf) kg");
-    geometry::require_in_range(body.gravity >= 0.0, "Environment/Gravity", body.gravity, "m/s^2",
-                               "[0, inf) m/s^2");
+    base::require_in_range(interface_friction_angle >= 0.0 && interface_friction_angle < M_PI / 2.0,
+                           "Soil/Interface friction angle", interface_friction_angle / radians_per_degree,
+                           "deg", "[0, 90) deg");
+    base::require_in_range(guide_rod_radius >= 0.0, "Soil domain/Guide-rod radius", guide_rod_radius, "m",
+                           "[0, inf) m");
+    base::require_in_range(body.mass > 0.0, "Penetrator/Mass", body.mass, "kg", "(0, inf) kg");
+    base::require_in_range(body.gravity >= 0.0, "Environment/Gravity", body.gravity, "m/s^2",
+                           "[0, inf) m/s^2");
     for (unsigned int d = 0; d < dim; ++d)
       if (!body.free_directions[d] && (state.velocity[d] != 0.0 || state.acceleration[d] != 0.0))
         throw std::invalid_argument("the rigid body's initial velocity and acceleration must vanish in its "
@@ -469,7 +363,8 @@ namespace penetrator::solver
         forces[i] = force;
         m.local_work_on_soil += 0.5 * ((m.previous_force[i] + force) * (time_step * velocities[i]));
         m.previous_force[i] = force;
-        const Tensor<1, dim> rod_force = (gap < 0.0 && obstacle == Obstacle::guide_rod) ? force : Tensor<1, dim>();
+        const Tensor<1, dim> rod_force =
+            (gap < 0.0 && obstacle == Obstacle::guide_rod) ? force : Tensor<1, dim>();
         m.local_rod_work += 0.5 * ((m.previous_rod_force[i] + rod_force) * (time_step * velocities[i]));
         m.previous_rod_force[i] = rod_force;
       }
@@ -497,8 +392,9 @@ namespace penetrator::solver
     unbalanced[dim - 1] -= m.body.mass * m.body.gravity;
     // Only a body in contact is damped: in flight it falls freely (and
     // fly_freely() stays exact).
-    const Tensor<1, dim> damping_force =
-        new_force.norm() > 0.0 ? Tensor<1, dim>(-m.body_damping * m.free_part(m.state.velocity)) : Tensor<1, dim>();
+    const Tensor<1, dim> damping_force = new_force.norm() > 0.0
+                                             ? Tensor<1, dim>(-m.body_damping * m.free_part(m.state.velocity))
+                                             : Tensor<1, dim>();
     m.body_energies.body_damping_work -= 0.5 * ((m.body_damping_force + damping_force) * displacement);
     m.body_damping_force = damping_force;
     m.state.acceleration = m.free_part((unbalanced + damping_force) / m.body.mass);
@@ -610,166 +506,8 @@ namespace penetrator::solver
       }
     std::int64_t global[2];
     MPI_Allreduce(local, global, 2, MPI_INT64_T, MPI_SUM, m.communicator);
-    return {{static_cast<double>(global[0]) * m.force_quantum, static_cast<double>(global[1]) * m.force_quantum}};
-  }
-
-  namespace
-  {
-    const std::string contact_state_kind = "penetrator contact state";
-    constexpr std::uint32_t contact_state_version = 1;
-
-    // save_state() writes ContactEnergies field by field: a field added to it must be saved too.
-    static_assert(sizeof(ContactEnergies) == 12 * sizeof(double),
-                  "ContactEnergies changed: update PenetratorContact::save_state() and load_state()");
-
-    std::array<double *, 12> energy_fields(ContactEnergies &e)
-    {
-      return {{&e.friction_dissipation, &e.stored_penalty_energy, &e.work_on_soil,      &e.rod_work_on_soil,
-              &e.work_on_body,         &e.penalty_update_energy, &e.body_kinetic,      &e.body_kinetic_input,
-              &e.body_gravity_work,    &e.body_damping_work,     &e.body_step_change_energy, &e.drive_work}};
-    }
-
-    /// A vector's length, then its numbers, so that the reader can size it.
-    template <typename T>
-    void write_vector(BinaryWriter &out, const std::vector<T> &values)
-    {
-      out.value<std::uint64_t>(values.size());
-      out.array(values.data(), values.size());
-    }
-
-    template <typename T>
-    void read_vector(BinaryReader &in, std::vector<T> &values)
-    {
-      values.resize(in.value<std::uint64_t>());
-      in.array(values.data(), values.size());
-    }
-
-    template <int dim, typename Vectors>
-    void write_points(BinaryWriter &out, const Vectors &values)
-    {
-      std::vector<double> flat;
-      flat.reserve(dim * values.size());
-      for (const auto &value : values)
-        for (unsigned int d = 0; d < dim; ++d)
-          flat.push_back(value[d]);
-      write_vector(out, flat);
-    }
-
-    template <int dim, typename Vectors>
-    void read_points(BinaryReader &in, Vectors &values)
-    {
-      std::vector<double> flat;
-      read_vector(in, flat);
-      values.resize(flat.size() / dim);
-      for (std::size_t i = 0; i < values.size(); ++i)
-        for (unsigned int d = 0; d < dim; ++d)
-          values[i][d] = flat[i * dim + d];
-    }
-
-    template <int dim>
-    void write_tensor(BinaryWriter &out, const Tensor<1, dim> &value)
-    {
-      for (unsigned int d = 0; d < dim; ++d)
-        out.value(value[d]);
-    }
-
-    template <int dim>
-    void read_tensor(BinaryReader &in, Tensor<1, dim> &value)
-    {
-      for (unsigned int d = 0; d < dim; ++d)
-        value[d] = in.value<double>();
-    }
-  } // namespace
-
-  template <int dim>
-  void PenetratorContact<dim>::save_state(std::ostream &stream) const
-  {
-    const Implementation &m = *impl;
-    BinaryWriter out;
-    out.string(state_signature());
-    for (const Tensor<1, dim> *tensor : {&m.state.position, &m.state.velocity, &m.state.acceleration,
-                                         &m.force_on_body, &m.body_damping_force, &m.drive_previous_force})
-      write_tensor(out, *tensor);
-    for (const double value : {m.state.previous_time_step, m.initial_tip_height, m.last_time, m.rod_force,
-                               m.body_damping, m.local_friction, m.local_stored, m.local_work_on_soil,
-                               m.local_penalty_update, m.local_rod_work})
-      out.value(value);
-    ContactEnergies body_energies = m.body_energies;
-    for (const double *value : energy_fields(body_energies))
-      out.value(*value);
-    out.value<std::uint8_t>(m.checked_start);
-    out.value<std::uint8_t>(m.velocity_prescribed);
-    out.value<std::uint32_t>(m.n_active);
-    for (const std::vector<double> *values : {&m.masses, &m.normal_stiffness, &m.applied_stiffness, &m.penetration})
-      write_vector(out, *values);
-    for (const std::vector<Tensor<1, dim>> *values : {&m.tangential_force, &m.previous_force, &m.previous_rod_force})
-      write_points<dim>(out, *values);
-    write_points<dim>(out, m.last_positions);
-    write_record(stream, contact_state_kind, contact_state_version, out.bytes());
-  }
-
-  template <int dim>
-  void PenetratorContact<dim>::load_state(std::istream &stream)
-  {
-    Implementation &m = *impl;
-    // What can refuse the stream (kind, version, checksum, setup) is checked
-    // before the state is touched; the reading after it can fail only by a
-    // program error (a writer and reader of the same version that disagree).
-    std::string failure, payload;
-    try
-      {
-        payload = read_record(stream, contact_state_kind, contact_state_version);
-        if (BinaryReader(payload, "the " + contact_state_kind).string() != state_signature())
-          throw std::invalid_argument(
-              "it was written for another setup: another rank count or partition of the soil's nodes, "
-              "another penetrator mass or weight, guide rod, friction angle, penalty factor or CFL factor");
-        BinaryReader in(payload, "the " + contact_state_kind);
-        in.string();
-        for (Tensor<1, dim> *tensor : {&m.state.position, &m.state.velocity, &m.state.acceleration,
-                                       &m.force_on_body, &m.body_damping_force, &m.drive_previous_force})
-          read_tensor(in, *tensor);
-        for (double *value : {&m.state.previous_time_step, &m.initial_tip_height, &m.last_time, &m.rod_force,
-                              &m.body_damping, &m.local_friction, &m.local_stored, &m.local_work_on_soil,
-                              &m.local_penalty_update, &m.local_rod_work})
-          *value = in.value<double>();
-        for (double *value : energy_fields(m.body_energies))
-          *value = in.value<double>();
-        m.checked_start = in.value<std::uint8_t>() != 0;
-        m.velocity_prescribed = in.value<std::uint8_t>() != 0;
-        m.n_active = in.value<std::uint32_t>();
-        for (std::vector<double> *values : {&m.masses, &m.normal_stiffness, &m.applied_stiffness, &m.penetration})
-          read_vector(in, *values);
-        for (std::vector<Tensor<1, dim>> *values : {&m.tangential_force, &m.previous_force, &m.previous_rod_force})
-          read_points<dim>(in, *values);
-        read_points<dim>(in, m.last_positions);
-        if (!in.at_end())
-          throw std::invalid_argument("the " + contact_state_kind + " holds more data than this contact reads");
-      }
-    catch (const std::exception &error)
-      {
-        failure = error.what();
-      }
-    if (const auto failed = first_failed_rank(failure, m.communicator))
-      throw std::invalid_argument("cannot load the contact state of rank " + std::to_string(failed->first) +
-                                  ": " + failed->second);
-  }
-
-  template <int dim>
-  std::string PenetratorContact<dim>::state_signature() const
-  {
-    const Implementation &m = *impl;
-    BinaryWriter out;
-    out.value<std::uint32_t>(dim);
-    out.value<std::uint32_t>(dealii::Utilities::MPI::n_mpi_processes(m.communicator));
-    out.value<std::uint32_t>(dealii::Utilities::MPI::this_mpi_process(m.communicator));
-    out.value<std::uint64_t>(m.masses.size());
-    for (const double value : {m.body.mass, m.body.gravity, m.guide_rod_radius, m.friction_coefficient,
-                               m.parameters.penalty_factor, m.parameters.tangential_penalty_ratio,
-                               m.cfl_safety_factor})
-      out.value(value);
-    for (const bool free : m.body.free_directions)
-      out.value<std::uint8_t>(free);
-    return out.bytes();
+    return {
+        {static_cast<double>(global[0]) * m.force_quantum, static_cast<double>(global[1]) * m.force_quantum}};
   }
 
   template class PenetratorContact<2>;

@@ -1,6 +1,6 @@
 #include "solver/penetrator_surface_output.h"
 
-#include "solver/atomic_file.h"
+#include "base/atomic_file.h"
 
 #include <deal.II/base/data_out_base.h>
 #include <deal.II/base/utilities.h>
@@ -80,9 +80,9 @@ namespace penetrator::solver
     MPI_Comm_rank(communicator, &rank);
     if (rank != 0)
       return;
-    write_file_atomically(directory + "/" + name,
-                          [&](std::ostream &out) { write_vtu(out, surface, time_value, tip_height); });
-    write_file_atomically(directory + "/" + basename + ".pvd", [&](std::ostream &out) {
+    base::write_file_atomically(directory + "/" + name,
+                                [&](std::ostream &out) { write_vtu(out, surface, time_value, tip_height); });
+    base::write_file_atomically(directory + "/" + basename + ".pvd", [&](std::ostream &out) {
       dealii::DataOutBase::write_pvd_record(out, pvd_records);
     });
   }

@@ -23,7 +23,7 @@ namespace penetrator::solver
    * time value, for readers of the .vtu files alone).
    *
    * Only rank 0 of the communicator writes, each file atomically
-   * (write_file_atomically), the .pvd rewritten whole every frame; write() may
+   * (base::write_file_atomically), the .pvd rewritten whole every frame; write() may
    * be called on every rank alike.
    */
   template <int dim>
@@ -39,7 +39,10 @@ namespace penetrator::solver
     /// The frames listed in the .pvd so far: (time value, file name), for a checkpoint.
     const std::vector<std::pair<double, std::string>> &written_frames() const { return pvd_records; }
     /// Continues the series of a checkpointed run: the next write() lists these frames first.
-    void continue_series(std::vector<std::pair<double, std::string>> frames) { pvd_records = std::move(frames); }
+    void continue_series(std::vector<std::pair<double, std::string>> frames)
+    {
+      pvd_records = std::move(frames);
+    }
 
   private:
     geometry::PenetratorBoundaryMesh<dim> surface;

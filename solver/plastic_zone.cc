@@ -1,6 +1,6 @@
 #include "solver/plastic_zone.h"
 
-#include "solver/atomic_file.h"
+#include "base/atomic_file.h"
 #include "solver/explicit_dynamics.h"
 
 #include <algorithm>
@@ -70,7 +70,7 @@ namespace penetrator::solver
     MPI_Comm_rank(communicator, &rank);
     if (rank != 0)
       return;
-    write_file_atomically(path, [&](std::ostream &out) {
+    base::write_file_atomically(path, [&](std::ostream &out) {
       out << "blow,plastic_zone_depth_below_tip_m,plastic_zone_radius_m,plastic_zone_volume_m3\n";
       out << std::setprecision(12);
       for (const auto &[time_value, row] : rows)

@@ -1,6 +1,6 @@
 # Test registration shared by every component's test folder.
 #
-# Labels (CONVENTIONS.md): unit (seconds), integration (minutes, in CI),
+# Labels (docs/conventions.md): unit (seconds), integration (minutes, in CI),
 # study (long verification runs, not in CI: ctest -L study).
 
 # Open MPI refuses to run as root without these; CI runs as root.
@@ -41,7 +41,25 @@ endfunction()
 find_program(MPIEXEC_EXECUTABLE NAMES mpirun mpiexec)
 set(MPIEXEC_NUMPROC_FLAG -np)
 
-foreach(component geometry materials solver impact paraview)
+# What a test that runs the penetrator executable as a user does needs: the
+# executable built and its path, the source tree's parameter files, mpirun,
+# and the shared run helpers (tests/support/penetrator_run_support.h).
+function(use_penetrator_executable test)
+  target_compile_definitions(${test} PRIVATE
+    PENETRATOR_EXECUTABLE="$<TARGET_FILE:penetrator>"
+    PENETRATOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    MPIEXEC_EXECUTABLE="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(${test} penetrator)
+  target_include_directories(${test} PRIVATE ${PROJECT_SOURCE_DIR})
+endfunction()
+
+# The GoogleTest main of tests that use MPI (deal.II's MPI initialisation).
+add_library(solver_test_main STATIC solver/gtest_mpi_main.cc)
+deal_ii_setup_target(solver_test_main)
+target_link_libraries(solver_test_main GTest::gtest)
+
+# One folder of tests per source folder (docs/verification_manual.md).
+foreach(component base geometry materials solver closed_form plots blow_sequence app paraview docs)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()

@@ -62,7 +62,7 @@ from paraview import simple  # noqa: E402
 import penetrator_view  # noqa: E402
 
 CSV_HEADER = "blow,plastic_zone_depth_below_tip_m,plastic_zone_radius_m,plastic_zone_volume_m3"
-# Written by the run (impact/finite_element_outputs.h, write_failure_mechanism_series).
+# Written by the run (blow_sequence/finite_element_outputs.h, write_failure_mechanism_series).
 MECHANISM_SERIES = "closed_form_failure_mechanism.pvd"
 YIELDING = "yielding"
 BELOW_THRESHOLD_GREY = [0.80, 0.80, 0.80]

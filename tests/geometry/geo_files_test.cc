@@ -39,7 +39,7 @@ namespace
     gmsh::open(output);
   }
 
-  // Oracle: CLOSED_FORM.md section 1 for psi = 3 (not the file's default 2,
+  // Oracle: docs/closed_form_model.md section 1 for psi = 3 (not the file's default 2,
   // so the -setnumber override must take effect): the nose nodes lie on the camber
   // circle, the shell nodes at r = R; 1e-9 m is round-off of the .geo text.
   TEST(GeoFiles, MeridianAndSurfaceSourcesDescribeTheSameNose)

@@ -1,4 +1,4 @@
-// The concave arc nose of CLOSED_FORM.md section 1, with the geometry checks of
+// The concave arc nose of docs/closed_form_model.md section 1, with the geometry checks of
 // its section 6.
 
 #include "geometry/concave_arc_nose.h"

@@ -112,7 +112,7 @@ namespace
         volume_errors[i] = meshed_nose_volume(mesh) - reference_shape.nose.volume();
         area_errors[i] = meshed_nose_lateral_area(mesh) - reference_shape.nose.lateral_area();
       }
-    // Oracle: the closed forms of CLOSED_FORM.md section 1. Flat elements
+    // Oracle: the closed forms of docs/closed_form_model.md section 1. Flat elements
     // approximate a smooth surface with O(h^2) error; gmsh's meshes at
     // different h are not nested, so the observed order fluctuates (1.94 to
     // 2.11 measured at these sizes): >= 1.75 on both halvings separates

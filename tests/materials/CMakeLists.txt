@@ -3,45 +3,45 @@ add_library(materials_test_support STATIC material_test_support.cc)
 target_link_libraries(materials_test_support materials)
 deal_ii_setup_target(materials_test_support)
 
-add_gtest(test_mohr_coulomb_elastic
+add_gtest(mohr_coulomb_elastic_test
   SOURCES
-    test_mohr_coulomb_elastic.cc
+    mohr_coulomb_elastic_test.cc
   DEPENDS
     materials_test_support materials GTest::gtest_main
   LABELS unit)
 
-add_gtest(test_mohr_coulomb_return
+add_gtest(mohr_coulomb_return_test
   SOURCES
-    test_mohr_coulomb_return.cc
+    mohr_coulomb_return_test.cc
     closest_point_projection.cc
   DEPENDS
     materials_test_support materials GTest::gtest_main
   LABELS unit)
 
-add_gtest(test_mohr_coulomb_parameters
+add_gtest(mohr_coulomb_parameters_test
   SOURCES
-    test_mohr_coulomb_parameters.cc
+    mohr_coulomb_parameters_test.cc
   DEPENDS
     materials_test_support materials GTest::gtest_main
   LABELS unit)
 
-add_gtest(test_triaxial_compression
+add_gtest(triaxial_compression_test
   SOURCES
-    test_triaxial_compression.cc
+    triaxial_compression_test.cc
   DEPENDS
     materials_test_support materials GTest::gtest_main
   LABELS unit)
 
-add_gtest(test_mohr_coulomb_update
+add_gtest(mohr_coulomb_update_test
   SOURCES
-    test_mohr_coulomb_update.cc
+    mohr_coulomb_update_test.cc
   DEPENDS
     materials_test_support materials GTest::gtest_main
   LABELS unit)
 
-add_gtest(test_consistent_tangent
+add_gtest(consistent_tangent_test
   SOURCES
-    test_consistent_tangent.cc
+    consistent_tangent_test.cc
   DEPENDS
     materials_test_support materials GTest::gtest_main
   LABELS unit)

@@ -20,7 +20,7 @@ namespace penetrator::materials::test_support
   /** E = 20 MPa, nu = 0.3, c = 8 kPa and the given friction and dilatancy angles in degrees. */
   MohrCoulombParameters soil_with_angles(double friction_angle_deg, double dilatancy_angle_deg);
 
-  /** The reference soil of DESIGN.md: phi = 45 deg, psi = 15 deg. */
+  /** The reference soil of docs/design.md: phi = 45 deg, psi = 15 deg. */
   MohrCoulombParameters reference_soil();
 
   /** (1 + sin a) / (1 - sin a). */

@@ -1,8 +1,8 @@
 # ParaView inspection of a run (issue 8): the solver's side in unit tests, and
 # the shipped scripts run with ParaView's own Python on a short run directory.
 
-add_gtest(test_plastic_zone SOURCES test_plastic_zone.cc DEPENDS solver solver_test_main LABELS unit MPI_RANKS 2)
-add_gtest(test_penetrator_surface_output SOURCES test_penetrator_surface_output.cc
+add_gtest(plastic_zone_test SOURCES plastic_zone_test.cc DEPENDS solver solver_test_main LABELS unit MPI_RANKS 2)
+add_gtest(penetrator_surface_output_test SOURCES penetrator_surface_output_test.cc
   DEPENDS solver solver_test_main LABELS unit MPI_RANKS 2)
 
 # The run directory the ParaView checks read: a short `penetrator` run (two

@@ -1,10 +1,11 @@
 #pragma once
 
 // The penetrator struck blow by blow at solver level, for dim = 2 (the
-// axisymmetric model impact/ runs) and dim = 3 (the quarter cylinder with a
-// RevolvedSurface), from one RunParameters: what impact/
+// axisymmetric model blow_sequence/ runs) and dim = 3 (the quarter cylinder with a
+// RevolvedSurface), from one RunParameters: what blow_sequence/
 // FiniteElementPenetration does in 2D, with the same rules for the phases of
-// a blow and for rest, so that the two dimensions are compared like with like.
+// a blow and for rest (blow_sequence::BlowRules), so that the two dimensions
+// are compared like with like.
 //
 // The 3D domain is a quarter of the body of revolution (x, y >= 0, rollers on
 // the symmetry planes y = 0 and x = 0). Everything extensive is a quarter of
@@ -15,12 +16,13 @@
 // (a fraction of W / 4). Depths, velocities and stresses are those of the
 // whole; whole_body_share converts the rest.
 
+#include "blow_sequence/blow_rules.h"
+#include "blow_sequence/run_parameters.h"
 #include "geometry/penetrator_surface_mesh.h"
 #include "geometry/revolved_surface.h"
 #include "geometry/rigid_surface.h"
 #include "geometry/rigid_surface_query.h"
 #include "geometry/soil_mesh.h"
-#include "impact/run_parameters.h"
 #include "solver/explicit_dynamics.h"
 #include "solver/penetration_energy_audit.h"
 #include "solver/penetrator_contact.h"
@@ -55,7 +57,7 @@ namespace penetrator::solver::testing
     /// The part of the body of revolution the domain holds: all of it in 2D, a quarter in 3D.
     static constexpr double whole_body_share = dim == 2 ? 1.0 : 0.25;
 
-    SolverLevelBlows(const impact::RunParameters &run, MPI_Comm communicator)
+    SolverLevelBlows(const blow_sequence::RunParameters &run, MPI_Comm communicator)
         : run(run)
         , triangulation(communicator)
         , weight_gravity(run.impacts.include_weight ? run.gravity : 0.0)
@@ -163,17 +165,7 @@ namespace penetrator::solver::testing
   private:
     double settling_body_damping() const
     {
-      // As impact/: critical damping of the penetrator on a rigid circular
-      // punch's elastic stiffness 2 E a / (1 - nu^2), a the nose's radius at
-      // the buried length; for the share of the body held here.
-      const geometry::ConcaveArcNose nose(run.penetrator.shell_radius, run.penetrator.caliber_radius_head);
-      const double buried = std::clamp(tip_depth(), 0.0, nose.length());
-      const double contact_radius = std::max(nose.radius_at_height(buried), run.soil_domain.guide_rod_radius);
-      const auto &soil_parameters = run.soil.mohr_coulomb;
-      const double stiffness = 2.0 * soil_parameters.youngs_modulus * contact_radius /
-                               (1.0 - soil_parameters.poissons_ratio * soil_parameters.poissons_ratio);
-      return whole_body_share * 2.0 * run.blow_sequence.settling_damping_ratio *
-             std::sqrt(stiffness * run.penetrator.mass);
+      return whole_body_share * blow_sequence::settling_body_damping(run, tip_depth());
     }
 
     PenetrationEnergyTerms energy_terms() const
@@ -181,71 +173,42 @@ namespace penetrator::solver::testing
       return penetration_energy_terms(soil->energy_balance(), contact->energies());
     }
 
-    // The rules of impact/'s run_until_rest: the penetration in full dynamics
-    // through the re-landings that still yield the soil, ballistic flights
-    // clear of a quiet soil, damped settling, rest when the penetrator rests
-    // on the soil slowly and the soil's kinetic energy is small for the hold time.
+    // A blow by the run's rules (blow_sequence::BlowRules), as
+    // FiniteElementPenetration steps it.
     SolverBlowRecord run_until_rest()
     {
       const auto wall_start = std::chrono::steady_clock::now();
       const auto &sequence = run.blow_sequence;
-      const double reference_energy = whole_body_share * run.impacts.impact_energy;
-      const double rest_energy = sequence.rest_kinetic_energy_fraction * reference_energy;
       const PenetrationEnergyTerms before = energy_terms();
       const double start_depth = tip_depth();
       const double start_time = soil->time();
       contact->update_penalty();
 
-      constexpr unsigned int steps_between_rest_tests = 10;
+      blow_sequence::BlowRules rules(sequence, whole_body_share * run.impacts.impact_energy,
+                                     weight_gravity != 0.0, soil->energy_balance().plastic_dissipation,
+                                     false);
       SolverBlowRecord record;
-      double quiet_since = -1.0, flight_time = 0.0;
-      bool penetrating = true, moved_down = false;
-      double plastic_at_last_stop = soil->energy_balance().plastic_dissipation;
-      const bool damped_settling = sequence.settling == impact::BlowSequenceParameters::Settling::damped;
+      double flight_time = 0.0;
       for (;;)
         {
           soil->advance();
           ++record.steps;
           const double force = contact->axial_contact_force();
           record.peak_force = std::max(record.peak_force, force / whole_body_share);
-          if (penetrating)
+          if (rules.after_step(contact->axial_velocity(), soil->energy_balance().plastic_dissipation) ==
+                  blow_sequence::BlowRules::PenetrationEvent::penetration_ended &&
+              rules.damped_settling())
             {
-              if (contact->axial_velocity() < 0.0)
-                moved_down = true;
-              else if (moved_down)
-                {
-                  moved_down = false;
-                  const double plastic = soil->energy_balance().plastic_dissipation;
-                  if (!sequence.penetration_through_relandings ||
-                      plastic - plastic_at_last_stop < sequence.elastic_relanding_fraction * reference_energy)
-                    {
-                      penetrating = false;
-                      if (damped_settling)
-                        {
-                          soil->set_local_damping(sequence.settling_damping_factor);
-                          contact->set_body_damping(settling_body_damping());
-                        }
-                    }
-                  plastic_at_last_stop = plastic;
-                }
+              soil->set_local_damping(sequence.settling_damping_factor);
+              contact->set_body_damping(settling_body_damping());
             }
-          if (force == 0.0 && soil->energy_balance().kinetic < rest_energy)
+          if (rules.may_fly(force, soil->energy_balance().kinetic))
             flight_time += contact->fly_freely(sequence.maximum_blow_duration - (soil->time() - start_time) -
                                                flight_time);
           const double time_in_blow = soil->time() - start_time + flight_time;
-
-          const bool supported = weight_gravity == 0.0 || force > 0.0;
-          if (std::abs(contact->axial_velocity()) >= sequence.rest_velocity || !supported)
-            quiet_since = -1.0;
-          else if (record.steps % steps_between_rest_tests == 0)
-            {
-              if (soil->energy_balance().kinetic >= rest_energy)
-                quiet_since = -1.0;
-              else if (quiet_since < 0.0)
-                quiet_since = time_in_blow;
-              else if (time_in_blow - quiet_since >= sequence.rest_hold_time)
-                break;
-            }
+          if (rules.at_rest(record.steps, time_in_blow, contact->axial_velocity(), force,
+                            [&] { return soil->energy_balance().kinetic; }))
+            break;
           if (time_in_blow > sequence.maximum_blow_duration)
             {
               std::ostringstream message;
@@ -265,7 +228,7 @@ namespace penetrator::solver::testing
       return record;
     }
 
-    const impact::RunParameters run;
+    const blow_sequence::RunParameters run;
     dealii::parallel::distributed::Triangulation<dim> triangulation;
     double weight_gravity;
     std::unique_ptr<geometry::RigidSurfaceQuery<dim>> surface;

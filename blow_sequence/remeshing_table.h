@@ -1,0 +1,26 @@
+#pragma once
+
+#include "blow_sequence/finite_element_penetration.h"
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace penetrator::blow_sequence
+{
+  /**
+   * remeshing.csv, one row per remesh (RemeshRecord), SI units: blow,
+   * whether the new mesh was accepted (1) or rejected as worse (0), cells
+   * and quality before and after, the penetrator's axial contact force at
+   * rest before and after, the stored elastic energy before and right after
+   * the transfer, the mass before, projected and after, the energy the
+   * transfer added, how many boundary vertices were put back on the
+   * penetrator and the largest move, what the re-equilibration took
+   * (steps, plastic and damping work, depth change, audit residual) and the
+   * wall time.
+   */
+  void write_remeshing_csv(const std::string &path, const std::vector<RemeshRecord> &records);
+
+  /** One line of the run log for a remesh. */
+  void report_remesh(std::ostream &log, const RemeshRecord &record);
+} // namespace penetrator::blow_sequence
