@@ -206,16 +206,51 @@ namespace penetrator::blow_sequence
           log << line.str() << std::endl;
         }
     };
+    const auto remesh_after = [&](const unsigned int blow) {
+      remeshes.push_back(model->remesh(blow));
+      report_remesh(log, remeshes.back());
+      if (is_root)
+        write_remeshing_csv((directory / "remeshing.csv").string(), remeshes);
+      write_checkpoint(CheckpointStage::after_remesh);
+    };
     const auto remesh_if_due = [&](const unsigned int blow) {
-      if (blow < n_blows &&
-          remeshing.due_after(blow, records.back().min_scaled_jacobian, records.back().max_aspect_ratio))
+      const double stable_step_fraction = model->stable_time_step() / model->fresh_mesh_stable_time_step();
+      if (blow < n_blows && remeshing.due_after(blow, records.back().min_scaled_jacobian,
+                                                records.back().max_aspect_ratio, stable_step_fraction))
+        remesh_after(blow);
+    };
+    // A blow the mesh could not follow (UnsoundMeshError) starts again from
+    // the state after the previous blow, remeshed: the checkpoint written
+    // after that blow. A mesh just made that cannot follow one blow, or no
+    // remeshing, ends the run there, with the blows before it kept.
+    const auto strike_on_a_sound_mesh = [&](const unsigned int blow,
+                                            const std::function<void(double)> &sub_blow_frame) {
+      const unsigned int frames_before = frame;
+      try
         {
-          remeshes.push_back(model->remesh(blow));
-          report_remesh(log, remeshes.back());
-          if (is_root)
-            write_remeshing_csv((directory / "remeshing.csv").string(), remeshes);
-          write_checkpoint(CheckpointStage::after_remesh);
+          return model->strike(blow, sub_blow_frame);
         }
+      catch (const UnsoundMeshError &error)
+        {
+          if (!remeshing.enabled)
+            throw std::runtime_error(std::string(error.what()) +
+                                     ": the fixed mesh cannot follow the penetration further; set "
+                                     "Remeshing/Enable remeshing = true to go on");
+          if (!remeshes.empty() && remeshes.back().blow == blow - 1 && remeshes.back().accepted)
+            throw std::runtime_error(std::string(error.what()) +
+                                     ": the mesh made after the previous blow cannot follow this one either; "
+                                     "refine Mesh near the penetrator or shorten the blow (Impacts)");
+          log << "  " << error.what() << ": blow " << blow << " again from the state after blow " << blow - 1
+              << ", remeshed" << std::endl;
+        }
+      model = std::make_unique<FiniteElementPenetration>(parameters, communicator,
+                                                         base::checkpoint_path(directory, checkpoint_number));
+      frame = frames_before;
+      remesh_after(blow - 1);
+      if (!remeshes.back().accepted)
+        throw std::runtime_error("blow " + std::to_string(blow) +
+                                 ": the mesh cannot follow this blow and the remesh before it was refused");
+      return model->strike(blow, sub_blow_frame);
     };
 
     const auto start = clock::now();
@@ -243,7 +278,7 @@ namespace penetrator::blow_sequence
             const auto sub_blow_frame = [&](const double time_in_blow) {
               model->write_frame(frame++, blow - 1.0 + time_in_blow / sequence.maximum_blow_duration);
             };
-            records.push_back(blow == 0 ? model->settle() : model->strike(blow, sub_blow_frame));
+            records.push_back(blow == 0 ? model->settle() : strike_on_a_sound_mesh(blow, sub_blow_frame));
             if (blow == 0)
               start_closed_form_from_fe_settling();
             model->write_frame(frame++, blow);

@@ -44,10 +44,34 @@ namespace penetrator::blow_sequence
                                                          parameters.soil.mohr_coulomb);
     const double k0 = 1.0 - std::sin(parameters.soil.mohr_coulomb.friction_angle);
     soil->set_geostatic_stress(k0);
+    fresh_mesh_stable_time_step = soil->stable_time_step();
 
     solver::RigidBodyState<2> start;
     start.position[1] = -parameters.impacts.initial_embedment;
     contact = make_contact(start, parameters.contact.initial_penetration_tolerance);
+  }
+
+  namespace
+  {
+    std::string unsound_mesh_text(const unsigned int blow, const solver::LeastConvexCell<2> &cell,
+                                  const double floor, const std::string &cause)
+    {
+      std::ostringstream text;
+      text << "blow " << blow << ": " << cause << "; the least convex cell, at r = " << cell.centre[0] * 1e3
+           << " mm, z = " << cell.centre[1] * 1e3 << " mm, has a scaled Jacobian of " << cell.scaled_jacobian
+           << " (the floor within a blow is " << floor << ")";
+      return text.str();
+    }
+  } // namespace
+
+  UnsoundMeshError::UnsoundMeshError(const unsigned int blow, const double scaled_jacobian,
+                                     const double cell_radius, const double cell_height, const std::string &what)
+      : std::runtime_error(what)
+      , blow(blow)
+      , scaled_jacobian(scaled_jacobian)
+      , cell_radius(cell_radius)
+      , cell_height(cell_height)
+  {
   }
 
   std::unique_ptr<solver::PenetratorContact<2>>
@@ -100,6 +124,17 @@ namespace penetrator::blow_sequence
     double peak_force = 0.0, peak_rod_force = 0.0;
     double flight_time = 0.0;
     BlowPhases phases;
+    // A cell's shape changes over many steps: the penetrator moves at most
+    // V dt = 3 m/s x 0.7 us = 2 um a step in the reference case, a hundredth
+    // of the smallest cell over 50 steps. An element inverted within a step
+    // is caught by the engine itself.
+    constexpr unsigned int steps_between_quality_checks = 50;
+    const double quality_floor = sequence.remeshing.floor_within_blow();
+    const auto throw_unsound_mesh = [&](const std::string &cause) {
+      const solver::LeastConvexCell<2> cell = solver::find_least_convex_cell(*soil, communicator);
+      throw UnsoundMeshError(blow, cell.scaled_jacobian, cell.centre[0], cell.centre[1],
+                             unsound_mesh_text(blow, cell, quality_floor, cause));
+    };
     const auto start_damped_settling = [&] {
       soil->set_local_damping(sequence.settling_damping_factor);
       contact->set_body_damping(settling_body_damping());
@@ -108,8 +143,18 @@ namespace penetrator::blow_sequence
       start_damped_settling();
     for (;;)
       {
-        soil->advance();
+        try
+          {
+            soil->advance();
+          }
+        catch (const solver::InvertedElementError &error)
+          {
+            throw_unsound_mesh(error.what());
+          }
         ++steps;
+        if (steps % steps_between_quality_checks == 0 &&
+            solver::find_least_convex_cell(*soil, communicator).scaled_jacobian <= quality_floor)
+          throw_unsound_mesh("a cell reached the floor of its scaled Jacobian");
         const double force = contact->axial_contact_force();
         peak_force = std::max(peak_force, force);
         peak_rod_force = std::max(peak_rod_force, contact->guide_rod_force());
@@ -192,6 +237,8 @@ namespace penetrator::blow_sequence
     record.simulated_time = soil->time() - start_time + flight_time;
     record.steps = steps;
     const geometry::MeshQuality quality = solver::compute_current_mesh_quality(*soil, communicator);
+    if (quality.min_scaled_jacobian <= quality_floor)
+      throw_unsound_mesh("a cell reached the floor of its scaled Jacobian at rest");
     record.min_scaled_jacobian = quality.min_scaled_jacobian;
     record.max_aspect_ratio = quality.max_aspect_ratio;
     return record;
@@ -236,6 +283,11 @@ namespace penetrator::blow_sequence
   double FiniteElementPenetration::stable_time_step() const
   {
     return impl->soil->stable_time_step();
+  }
+
+  double FiniteElementPenetration::fresh_mesh_stable_time_step() const
+  {
+    return impl->fresh_mesh_stable_time_step;
   }
 
   unsigned long long FiniteElementPenetration::n_cells() const

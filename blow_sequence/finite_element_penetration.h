@@ -7,6 +7,7 @@
 #include <functional>
 #include <memory>
 #include <mpi.h>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -144,6 +145,25 @@ namespace penetrator::blow_sequence
   };
 
   /**
+   * A blow stopped because its mesh can no longer follow it: a cell's
+   * smallest scaled Jacobian reached Remeshing/Quality floor within a blow
+   * (0 without remeshing: a non-convex cell), or an element turned inside
+   * out in a step. The model's state is that of the moment, not at rest:
+   * the run goes back to its last checkpoint. Thrown on every rank alike.
+   */
+  class UnsoundMeshError : public std::runtime_error
+  {
+  public:
+    UnsoundMeshError(unsigned int blow, double scaled_jacobian, double cell_radius, double cell_height,
+                     const std::string &what);
+
+    unsigned int blow;
+    double scaled_jacobian; ///< of the worst cell, dimensionless
+    double cell_radius;     ///< r of the worst cell's centre, m
+    double cell_height;     ///< z of the worst cell's centre, m (0 at the initial surface)
+  };
+
+  /**
    * The finite-element model of the run: the axisymmetric soil mesh of
    * "Soil domain" and "Mesh" in geostatic equilibrium, the explicit engine,
    * and the rigid penetrator in contact with it, struck blow after blow.
@@ -177,8 +197,9 @@ namespace penetrator::blow_sequence
      * Blow k: the penetrator at rest receives V = sqrt(2 W / M) downwards and
      * the run goes on until everything is at rest. Throws std::runtime_error
      * naming Blow sequence/Maximum blow duration when it does not come to
-     * rest in time. @p frame_writer is called during the blow at the
-     * sub-blow frame times (time since the blow in s).
+     * rest in time, and UnsoundMeshError when the mesh cannot follow the
+     * blow. @p frame_writer is called during the blow at the sub-blow frame
+     * times (time since the blow in s).
      */
     BlowRecord strike(unsigned int blow, const std::function<void(double time_in_blow)> &frame_writer);
 
@@ -216,6 +237,8 @@ namespace penetrator::blow_sequence
     void write_frame(unsigned int frame, double time_value);
     /** Stable time step of the soil's current mesh, s (the engine's, safety factor included). */
     double stable_time_step() const;
+    /** The same when the current mesh was made (the run's start or its last remesh), s. */
+    double fresh_mesh_stable_time_step() const;
     /** Cells of the soil mesh. */
     unsigned long long n_cells() const;
 

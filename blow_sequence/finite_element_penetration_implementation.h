@@ -65,6 +65,8 @@ namespace penetrator::blow_sequence
     double weight_gravity; ///< gravity acting on the penetrator, m/s^2 (0 without Include weight)
     /// Mean vertical displacement of the soil's bottom when the current mesh was made, m (remeshes reset it).
     double bottom_displacement_offset = 0.0;
+    /// The engine's stable time step when the current mesh was made, s (remeshes reset it).
+    double fresh_mesh_stable_time_step = 0.0;
   };
 
 } // namespace penetrator::blow_sequence

@@ -44,6 +44,22 @@ namespace penetrator::blow_sequence
         "The new mesh's fine zone (Mesh/Size near axis) reaches down to the deeper of Mesh/Fine "
         "zone depth and the tip's current depth plus this, so that it follows the nose. Unit: m. "
         "Range: (0, inf).");
+    prm.declare_entry(
+        "Minimum stable step fraction", base::default_value_text(defaults.minimum_stable_step_fraction),
+        Double(),
+        "Remesh after a blow when the stable time step (Time stepping/CFL safety factor times the "
+        "smallest cell's size over the P-wave speed, in the current configuration) has fallen below "
+        "this fraction of the current mesh's when it was made: a blow's steps grow as its inverse, "
+        "before the cells' shape crosses the quality thresholds. 0 never remeshes on the time step. "
+        "Unit: dimensionless. Range: [0, 1).");
+    prm.declare_entry(
+        "Quality floor within a blow", base::default_value_text(defaults.quality_floor_within_blow), Double(),
+        "Within a blow, the mesh's smallest scaled Jacobian is checked every few steps: at or below "
+        "this the blow is stopped, the run goes back to the state after the previous blow (its "
+        "checkpoint), remeshes it and strikes again; a freshly remeshed mesh that still reaches the "
+        "floor stops the run. Without remeshing the floor is 0 (a non-convex or inverted cell) and "
+        "the run stops there, its curve kept up to the last sound blow. Unit: dimensionless. Range: "
+        "[0, Minimum scaled Jacobian).");
     prm.leave_subsection();
   }
 
@@ -57,11 +73,17 @@ namespace penetrator::blow_sequence
     every_blows = prm.get_integer("Every number of blows");
     reject_worse_mesh = prm.get_bool("Reject a worse mesh");
     fine_zone_below_tip = prm.get_double("Fine zone below the tip");
+    minimum_stable_step_fraction = prm.get_double("Minimum stable step fraction");
+    quality_floor_within_blow = prm.get_double("Quality floor within a blow");
     prm.leave_subsection();
     base::check_parameter_range(s + "Minimum scaled Jacobian", minimum_scaled_jacobian, "",
                                 {0.0, false, 1.0, false});
     base::check_parameter_range(s + "Maximum aspect ratio", maximum_aspect_ratio, "",
                                 {1.0, false, std::numeric_limits<double>::infinity(), false});
     base::check_parameter_range(s + "Fine zone below the tip", fine_zone_below_tip, "m", base::positive());
+    base::check_parameter_range(s + "Minimum stable step fraction", minimum_stable_step_fraction, "",
+                                {0.0, true, 1.0, false});
+    base::check_parameter_range(s + "Quality floor within a blow", quality_floor_within_blow, "",
+                                {0.0, true, minimum_scaled_jacobian, false});
   }
 } // namespace penetrator::blow_sequence

@@ -28,14 +28,35 @@ namespace penetrator::blow_sequence
     bool reject_worse_mesh = true;
     /// m: the remeshed fine zone reaches at least this far below the tip, (0, inf).
     double fine_zone_below_tip = 0.05;
+    /**
+     * Remesh after a blow when the stable time step has fallen below this
+     * fraction of the current mesh's when it was made (the steps a blow costs
+     * grow as its inverse), [0, 1); 0: never on the time step.
+     */
+    double minimum_stable_step_fraction = 0.5;
+    /**
+     * Within a blow, a smallest scaled Jacobian at or below this stops the
+     * blow: the run goes back to the state before it, remeshes and strikes
+     * again, [0, minimum_scaled_jacobian). Without remeshing the floor is 0,
+     * a non-convex or inverted cell, and the run stops.
+     */
+    double quality_floor_within_blow = 0.05;
 
-    /// Whether a remesh is due after blow `blow` (not the settling, blow 0) whose mesh has this quality.
-    bool due_after(unsigned int blow, double min_scaled_jacobian, double max_aspect_ratio) const
+    /**
+     * Whether a remesh is due after blow `blow` (not the settling, blow 0)
+     * whose mesh has this quality and whose stable time step is
+     * `stable_step_fraction` of the current mesh's when it was made.
+     */
+    bool due_after(unsigned int blow, double min_scaled_jacobian, double max_aspect_ratio,
+                   double stable_step_fraction) const
     {
       return enabled && blow > 0 &&
              (min_scaled_jacobian < minimum_scaled_jacobian || max_aspect_ratio > maximum_aspect_ratio ||
-              (every_blows > 0 && blow % every_blows == 0));
+              stable_step_fraction < minimum_stable_step_fraction || (every_blows > 0 && blow % every_blows == 0));
     }
+
+    /// The smallest scaled Jacobian a blow may reach before it is stopped (see quality_floor_within_blow).
+    double floor_within_blow() const { return enabled ? quality_floor_within_blow : 0.0; }
 
     static void declare_parameters(dealii::ParameterHandler &prm);
     /** Reads the subsection and checks every entry (std::invalid_argument naming it). */

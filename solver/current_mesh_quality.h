@@ -19,4 +19,20 @@ namespace penetrator::solver
   template <int dim>
   geometry::MeshQuality compute_current_mesh_quality(const ExplicitDynamics<dim> &engine,
                                                      MPI_Comm communicator);
+
+  /** Where the mesh is worst: for reports that name the cell. */
+  template <int dim>
+  struct LeastConvexCell
+  {
+    double scaled_jacobian;   ///< geometry::CellQuality::scaled_jacobian, dimensionless
+    dealii::Point<dim> centre; ///< mean of the cell's current vertex positions, m
+  };
+
+  /**
+   * The engine's cell of smallest scaled Jacobian in its current
+   * configuration, over all ranks (on a tie, the lowest rank's).
+   * Collective; the same answer on every rank.
+   */
+  template <int dim>
+  LeastConvexCell<dim> find_least_convex_cell(const ExplicitDynamics<dim> &engine, MPI_Comm communicator);
 } // namespace penetrator::solver

@@ -225,7 +225,7 @@ namespace penetrator::solver
       throw std::runtime_error("a nodal force beyond the range of the assembly at t = " +
                                std::to_string(current_time) + " s: the solution has blown up");
     if (global_step < 0.0)
-      throw std::runtime_error(
+      throw InvertedElementError(
           "an element turned inside out (non-positive Jacobian) at t = " + std::to_string(current_time) +
           " s: the deformation is too large for this mesh, or the time step too large");
     stable_step = parameters.cfl_safety_factor * global_step;

@@ -12,6 +12,7 @@
 #include <functional>
 #include <iosfwd>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,17 @@ namespace dealii
 
 namespace penetrator::solver
 {
+  /**
+   * Thrown, on every rank alike, by a step in which an element turned inside
+   * out (a non-positive Jacobian at a quadrature point): the mesh cannot
+   * follow the deformation; the run remeshes or stops (blow_sequence/).
+   */
+  class InvertedElementError : public std::runtime_error
+  {
+  public:
+    using std::runtime_error::runtime_error;
+  };
+
   /**
    * Explicit dynamic finite-element engine for the soil: updated Lagrangian,
    * Q1 elements with 2^dim Gauss points, row-sum lumped mass, central
