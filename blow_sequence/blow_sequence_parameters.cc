@@ -41,14 +41,15 @@ namespace penetrator::blow_sequence
     prm.declare_entry("Penetration phase",
                       defaults.penetration_through_relandings ? "plastic re-landings" : "first stop",
                       dealii::Patterns::Selection("first stop|plastic re-landings"),
-                      "Where a blow's penetration, in full dynamics, ends and its settling begins. 'plastic "
-                      "re-landings': the rebounds and re-landings that still yield the soil belong to the "
-                      "penetration, which ends at the first stop whose descent did less plastic work than "
-                      "the elastic re-landing fraction of W; on the coarse case this follows the full "
-                      "dynamics to 0.4 % after 10 blows in half the steps. 'first stop': at the "
-                      "penetrator's first stop (its velocity turns from down to up); three times faster "
-                      "again, but the re-landings' plastic work (a third of a blow's by blow 10) is lost, "
-                      "and the depth after 10 blows of the coarse case comes out 1.6 % deeper (README).");
+                      "Where a blow's penetration, in full dynamics, ends and its settling begins. 'first "
+                      "stop' (the default, the blow of the closed-form model: the hammer and the cone move "
+                      "down together from V until their speed is zero): at the penetrator's first stop, its "
+                      "velocity turning from down to up. 'plastic re-landings': the rebounds and re-landings "
+                      "that still yield the soil belong to the penetration, which ends at the first stop "
+                      "whose descent did less plastic work than the elastic re-landing fraction of W; it "
+                      "follows the full dynamics of an undamped rebound (on the coarse case to 0.4 % after "
+                      "10 blows, in three times the steps of 'first stop', whose depth after 10 blows comes "
+                      "out 1.6 % deeper: docs/measurements.md, Damped settling against full dynamics).");
     prm.declare_entry("Elastic re-landing fraction",
                       base::default_value_text(defaults.elastic_relanding_fraction), Double(),
                       "With Penetration phase = plastic re-landings: a descent of the penetrator (from the "

@@ -40,8 +40,8 @@ namespace penetrator::blow_sequence
     Settling settling = Settling::damped;
     double settling_damping_factor = 0.8; ///< Cundall's factor on the soil, in [0, 1)
     double settling_damping_ratio = 0.5;  ///< the penetrator's damper over critical, (0, inf)
-    /// Whether the penetration goes on through the re-landings that still yield the soil.
-    bool penetration_through_relandings = true;
+    /// Whether the penetration goes on through the re-landings that still yield the soil (false: first stop).
+    bool penetration_through_relandings = false;
     /// Plastic work of a descent, over W, below which a re-landing counts as elastic, (0, 1).
     double elastic_relanding_fraction = 0.01;
     double rest_kinetic_energy_fraction = 1e-3;

@@ -17,7 +17,7 @@ namespace penetrator::blow_sequence
    */
   struct RemeshingParameters
   {
-    bool enabled = false;
+    bool enabled = true;
     /// Remesh after a blow whose current mesh's smallest scaled Jacobian is below this, (0, 1).
     double minimum_scaled_jacobian = 0.2;
     /// Remesh after a blow whose current mesh's largest aspect ratio is above this, (1, inf).
