@@ -48,7 +48,8 @@ namespace penetrator::blow_sequence
                       "dynamics to 0.4 % after 10 blows in half the steps. 'first stop': at the "
                       "penetrator's first stop (its velocity turns from down to up); three times faster "
                       "again, but the re-landings' plastic work (a third of a blow's by blow 10) is lost, "
-                      "and the depth after 10 blows of the coarse case comes out 1.6 % deeper (README).");
+                      "and the depth after 10 blows of the coarse case comes out 1.6 % deeper "
+                      "(docs/measurements.md, Damped settling against full dynamics).");
     prm.declare_entry("Elastic re-landing fraction",
                       base::default_value_text(defaults.elastic_relanding_fraction), Double(),
                       "With Penetration phase = plastic re-landings: a descent of the penetrator (from the "

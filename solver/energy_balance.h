@@ -93,8 +93,8 @@ namespace penetrator::solver
     double residual() const
     {
       return kinetic + internal_work + absorbed + damping_work + boundary_spring_energy - initial_kinetic -
-             gravity_work -
-             held_load_work - support_work - external_work - step_change_energy - remeshing_energy;
+             gravity_work - held_load_work - support_work - external_work - step_change_energy -
+             remeshing_energy;
     }
   };
 } // namespace penetrator::solver

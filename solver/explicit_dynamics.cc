@@ -350,6 +350,11 @@ namespace penetrator::solver
       drives[component].reaction = totals[n_terms + component];
   }
 
+  // Here, where the class is instantiated: an explicitly defaulted
+  // destructor cannot be instantiated on its own.
+  template <int dim>
+  ExplicitDynamics<dim>::~ExplicitDynamics() = default;
+
   template <int dim>
   void ExplicitDynamics<dim>::set_nodal_force_callback(const NodalForceCallback &callback)
   {

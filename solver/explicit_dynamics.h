@@ -34,14 +34,12 @@ namespace penetrator::solver
    * the last coordinate.
    * Gravity acts in -z.
    *
-   * One step (docs/finite_element_model.md, One explicit step): half-step velocities and new positions; at every
-   * quadrature point of the new configuration the increment gradient, the
-   * Mohr-Coulomb update and the internal force; external nodal forces
-   * (tractions, a hook for contact); accelerations from the lumped mass;
-   * dashpot forces with the mean of the old and new half-step velocities
-   * (solved node by node in the velocity update: a half-step-lagged dashpot
-   * is unstable where two absorbing faces meet); energies with the same
-   * midpoint rule.
+   * One step (docs/finite_element_model.md, One explicit step): half-step velocities and new positions; at
+   * every quadrature point of the new configuration the increment gradient, the Mohr-Coulomb update and the
+   * internal force; external nodal forces (tractions, a hook for contact); accelerations from the lumped
+   * mass; dashpot forces with the mean of the old and new half-step velocities (solved node by node in the
+   * velocity update: a half-step-lagged dashpot is unstable where two absorbing faces meet); energies with
+   * the same midpoint rule.
    *
    * The mesh comes from outside (serial, parallel::distributed or
    * parallel::fullydistributed triangulation, conforming, straight-sided Q1

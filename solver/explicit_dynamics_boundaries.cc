@@ -335,8 +335,8 @@ namespace penetrator::solver
   template void ExplicitDynamics<2>::Implementation::assemble_external_forces();
   template void ExplicitDynamics<2>::Implementation::update_absorbing_velocities(double);
   template void ExplicitDynamics<2>::add_boundary_traction(types::boundary_id, const TractionFunction &);
-  template void ExplicitDynamics<2>::prescribe_velocity(const std::function<bool(const Point<2> &)> &, unsigned int,
-                                                         const std::function<double(double)> &);
+  template void ExplicitDynamics<2>::prescribe_velocity(const std::function<bool(const Point<2> &)> &,
+                                                        unsigned int, const std::function<double(double)> &);
   template double ExplicitDynamics<2>::drive_reaction(unsigned int) const;
   template double ExplicitDynamics<2>::held_load_ratio() const;
   template double ExplicitDynamics<2>::mean_boundary_displacement(types::boundary_id, unsigned int) const;
@@ -346,8 +346,8 @@ namespace penetrator::solver
   template void ExplicitDynamics<3>::Implementation::assemble_external_forces();
   template void ExplicitDynamics<3>::Implementation::update_absorbing_velocities(double);
   template void ExplicitDynamics<3>::add_boundary_traction(types::boundary_id, const TractionFunction &);
-  template void ExplicitDynamics<3>::prescribe_velocity(const std::function<bool(const Point<3> &)> &, unsigned int,
-                                                         const std::function<double(double)> &);
+  template void ExplicitDynamics<3>::prescribe_velocity(const std::function<bool(const Point<3> &)> &,
+                                                        unsigned int, const std::function<double(double)> &);
   template double ExplicitDynamics<3>::drive_reaction(unsigned int) const;
   template double ExplicitDynamics<3>::held_load_ratio() const;
   template double ExplicitDynamics<3>::mean_boundary_displacement(types::boundary_id, unsigned int) const;

@@ -32,7 +32,8 @@ namespace penetrator::solver
         cell.vertices = ArrayView<const Point<dim>>(vertices.data(), n_vertices);
         cell.vertex_velocities = ArrayView<const Tensor<1, dim>>(velocities.data(), n_vertices);
         cell.point_positions = ArrayView<const Point<dim>>(m.point_position.data() + c * n_points, n_points);
-        cell.states = ArrayView<const materials::MaterialPointState>(m.states.data() + c * n_points, n_points);
+        cell.states =
+            ArrayView<const materials::MaterialPointState>(m.states.data() + c * n_points, n_points);
         cell.volumes = ArrayView<const double>(m.current_volume.data() + c * n_points, n_points);
         for (unsigned int q = 0; q < n_points; ++q)
           masses[q] = m.reference_density[c * n_points + q] * m.reference_volume[c * n_points + q];
@@ -77,12 +78,11 @@ namespace penetrator::solver
       for (const double density : carried.densities)
         smallest_density = std::min(smallest_density, density);
     if (Utilities::MPI::min(sizes_match ? 1 : 0, m.communicator) == 0)
-      throw std::invalid_argument("start_from_carried_state: the carried state has " +
-                                  std::to_string(carried.states.size()) + " states, " +
-                                  std::to_string(carried.densities.size()) + " densities and " +
-                                  std::to_string(carried.vertex_velocities.size()) +
-                                  " vertex velocities on a rank whose mesh has " + std::to_string(n_points) +
-                                  " points and " + std::to_string(n_cell_vertices) + " cell vertices");
+      throw std::invalid_argument(
+          "start_from_carried_state: the carried state has " + std::to_string(carried.states.size()) +
+          " states, " + std::to_string(carried.densities.size()) + " densities and " +
+          std::to_string(carried.vertex_velocities.size()) + " vertex velocities on a rank whose mesh has " +
+          std::to_string(n_points) + " points and " + std::to_string(n_cell_vertices) + " cell vertices");
     smallest_density = Utilities::MPI::min(smallest_density, m.communicator);
     if (!(smallest_density > 0.0))
       throw std::invalid_argument("start_from_carried_state: a carried density of " +
@@ -135,8 +135,10 @@ namespace penetrator::solver
     m.energy.remeshing_energy += stored_change + (m.energy.kinetic - old_kinetic);
   }
 
-  template void ExplicitDynamics<2>::for_each_cell_state(const std::function<void(const CellState &)> &) const;
-  template void ExplicitDynamics<3>::for_each_cell_state(const std::function<void(const CellState &)> &) const;
+  template void
+  ExplicitDynamics<2>::for_each_cell_state(const std::function<void(const CellState &)> &) const;
+  template void
+  ExplicitDynamics<3>::for_each_cell_state(const std::function<void(const CellState &)> &) const;
   template double ExplicitDynamics<2>::stored_elastic_energy() const;
   template double ExplicitDynamics<3>::stored_elastic_energy() const;
   template double ExplicitDynamics<2>::total_mass() const;

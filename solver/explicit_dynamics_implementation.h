@@ -5,10 +5,9 @@
 // the start from a remeshed state). Not part of the solver's interface:
 // include it only from those files.
 
+#include "materials/mohr_coulomb.h"
 #include "solver/explicit_dynamics.h"
 #include "solver/order_independent_sum.h"
-
-#include "materials/mohr_coulomb.h"
 
 #include <array>
 #include <cmath>

@@ -220,9 +220,6 @@ namespace penetrator::solver
   }
 
   template <int dim>
-  ExplicitDynamics<dim>::~ExplicitDynamics() = default;
-
-  template <int dim>
   void ExplicitDynamics<dim>::set_geostatic_stress(const double k0)
   {
     Implementation &m = *impl;
@@ -309,18 +306,18 @@ namespace penetrator::solver
     m.energy.initial_kinetic = m.energy.kinetic;
   }
 
-  template ExplicitDynamics<2>::ExplicitDynamics(const Triangulation<2, 2> &, const ExplicitDynamicsParameters &,
+  template ExplicitDynamics<2>::ExplicitDynamics(const Triangulation<2, 2> &,
+                                                 const ExplicitDynamicsParameters &,
                                                  const materials::MohrCoulombParameters &);
-  template ExplicitDynamics<2>::~ExplicitDynamics();
   template void ExplicitDynamics<2>::set_geostatic_stress(double);
   template void ExplicitDynamics<2>::set_quadrature_point_states(
       const std::function<materials::MaterialPointState(const Point<2> &)> &);
   template void ExplicitDynamics<2>::set_velocity(const VectorFunction &);
   template void ExplicitDynamics<2>::Implementation::compute_lumped_mass();
   template void ExplicitDynamics<2>::Implementation::compute_gravity_force();
-  template ExplicitDynamics<3>::ExplicitDynamics(const Triangulation<3, 3> &, const ExplicitDynamicsParameters &,
+  template ExplicitDynamics<3>::ExplicitDynamics(const Triangulation<3, 3> &,
+                                                 const ExplicitDynamicsParameters &,
                                                  const materials::MohrCoulombParameters &);
-  template ExplicitDynamics<3>::~ExplicitDynamics();
   template void ExplicitDynamics<3>::set_geostatic_stress(double);
   template void ExplicitDynamics<3>::set_quadrature_point_states(
       const std::function<materials::MaterialPointState(const Point<3> &)> &);

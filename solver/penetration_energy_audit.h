@@ -41,15 +41,17 @@ namespace penetrator::solver
     /// input + remeshing + gravity - (kinetic + stored + plastic + viscous + friction + absorbed + damping).
     double residual() const
     {
-      return input + remeshing + gravity - (kinetic + stored + plastic + viscous + friction + absorbed + damping);
+      return input + remeshing + gravity -
+             (kinetic + stored + plastic + viscous + friction + absorbed + damping);
     }
   };
 
-  inline PenetrationEnergyTerms penetration_energy_terms(const EnergyBalance &soil, const ContactEnergies &contact)
+  inline PenetrationEnergyTerms penetration_energy_terms(const EnergyBalance &soil,
+                                                         const ContactEnergies &contact)
   {
     PenetrationEnergyTerms e;
-    e.kinetic = soil.kinetic + contact.body_kinetic - soil.step_change_energy - contact.body_step_change_energy -
-                soil.initial_kinetic;
+    e.kinetic = soil.kinetic + contact.body_kinetic - soil.step_change_energy -
+                contact.body_step_change_energy - soil.initial_kinetic;
     // Re-scaling the penalty springs at a blow's start changes their energy without work.
     e.stored = soil.elastic_energy_change + soil.boundary_spring_energy + contact.stored_penalty_energy -
                contact.penalty_update_energy;

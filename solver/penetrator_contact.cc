@@ -1,8 +1,7 @@
-#include "solver/penetrator_contact_implementation.h"
-
 #include "base/parameter_range_check.h"
 #include "geometry/axial_clearance.h"
 #include "geometry/rigid_surface_query.h"
+#include "solver/penetrator_contact_implementation.h"
 
 #include <algorithm>
 #include <array>
@@ -44,7 +43,6 @@ namespace penetrator::solver
       return r;
     }
   } // namespace
-
 
   template <int dim>
   PenetratorContact<dim>::Implementation::Implementation(

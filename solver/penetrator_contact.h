@@ -4,9 +4,9 @@
 #include "solver/explicit_dynamics.h"
 
 #include <array>
-#include <iosfwd>
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
+#include <iosfwd>
 #include <memory>
 #include <mpi.h>
 #include <vector>

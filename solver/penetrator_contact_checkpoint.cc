@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <deal.II/base/mpi.h>
 #include <istream>
 #include <ostream>
 #include <stdexcept>
@@ -177,7 +178,6 @@ namespace penetrator::solver
       out.value<std::uint8_t>(free);
     return out.bytes();
   }
-
 
   template void PenetratorContact<2>::save_state(std::ostream &) const;
   template void PenetratorContact<3>::save_state(std::ostream &) const;

@@ -72,7 +72,10 @@ namespace penetrator::solver
     /// The rows so far: (blow, zone), for a checkpoint.
     const std::vector<std::pair<double, PlasticZone>> &written_rows() const { return rows; }
     /// Continues the table of a checkpointed run: the next add() writes these rows first.
-    void continue_table(std::vector<std::pair<double, PlasticZone>> previous_rows) { rows = std::move(previous_rows); }
+    void continue_table(std::vector<std::pair<double, PlasticZone>> previous_rows)
+    {
+      rows = std::move(previous_rows);
+    }
 
   private:
     std::string path;

@@ -55,14 +55,11 @@ namespace penetrator::solver
      * centre (a point inside its new cell) and looked up again.
      */
     template <int dim>
-    std::vector<std::vector<double>> evaluate_at_points(std::vector<Point<dim>> points,
-                                                        const std::vector<Point<dim>> &centres,
-                                                        const Triangulation<dim, dim> &triangulation,
-                                                        const Mapping<dim> &mapping,
-                                                        const DoFHandler<dim> &dof_handler,
-                                                        const std::vector<const Vector *> &fields,
-                                                        MPI_Comm communicator,
-                                                        unsigned long long &points_pulled_inside)
+    std::vector<std::vector<double>>
+    evaluate_at_points(std::vector<Point<dim>> points, const std::vector<Point<dim>> &centres,
+                       const Triangulation<dim, dim> &triangulation, const Mapping<dim> &mapping,
+                       const DoFHandler<dim> &dof_handler, const std::vector<const Vector *> &fields,
+                       MPI_Comm communicator, unsigned long long &points_pulled_inside)
     {
       constexpr unsigned int largest_pulls = 4;
       std::unique_ptr<Utilities::MPI::RemotePointEvaluation<dim>> cache;
@@ -83,10 +80,11 @@ namespace penetrator::solver
           if (missing == 0)
             break;
           if (pull == largest_pulls)
-            throw std::runtime_error("state transfer: " + std::to_string(missing) +
-                                     " points of the new mesh lie outside the old one even after moving them "
-                                     "15/16 of the way to their cells' centres: the new mesh's outline departs "
-                                     "from the old mesh by more than the transfer can bridge");
+            throw std::runtime_error(
+                "state transfer: " + std::to_string(missing) +
+                " points of the new mesh lie outside the old one even after moving them "
+                "15/16 of the way to their cells' centres: the new mesh's outline departs "
+                "from the old mesh by more than the transfer can bridge");
         }
       unsigned long long n_pulled = 0;
       for (const char p : pulled)
@@ -211,7 +209,8 @@ namespace penetrator::solver
             SolverControl control(1000, 1e-13 * norm);
             SolverCG<Vector> conjugate_gradients(control);
             conjugate_gradients.solve(mass_matrix, fields[k], right_hand_sides[k], multigrid);
-            report.largest_solver_iterations = std::max(report.largest_solver_iterations, control.last_step());
+            report.largest_solver_iterations =
+                std::max(report.largest_solver_iterations, control.last_step());
           }
         fields[k].update_ghost_values();
       }
@@ -279,8 +278,10 @@ namespace penetrator::solver
     return report;
   }
 
-  template StateTransferReport transfer_state(const ExplicitDynamics<2> &, const dealii::Triangulation<2, 2> &,
-                                              ExplicitDynamics<2> &, MPI_Comm);
-  template StateTransferReport transfer_state(const ExplicitDynamics<3> &, const dealii::Triangulation<3, 3> &,
-                                              ExplicitDynamics<3> &, MPI_Comm);
+  template StateTransferReport transfer_state(const ExplicitDynamics<2> &,
+                                              const dealii::Triangulation<2, 2> &, ExplicitDynamics<2> &,
+                                              MPI_Comm);
+  template StateTransferReport transfer_state(const ExplicitDynamics<3> &,
+                                              const dealii::Triangulation<3, 3> &, ExplicitDynamics<3> &,
+                                              MPI_Comm);
 } // namespace penetrator::solver

@@ -18,10 +18,11 @@ namespace penetrator::solver
     double old_mass = 0.0;       ///< soil mass on the old mesh, kg
     double projected_mass = 0.0; ///< mass of the projected density on the new mesh before its correction, kg
     double new_mass = 0.0;       ///< soil mass on the new mesh, kg (old_mass up to round-off)
-    double old_stored_energy = 0.0; ///< elastic energy stored on the old mesh, J
-    double new_stored_energy = 0.0; ///< elastic energy stored on the new mesh, J
+    double old_stored_energy = 0.0;             ///< elastic energy stored on the old mesh, J
+    double new_stored_energy = 0.0;             ///< elastic energy stored on the new mesh, J
     unsigned int largest_solver_iterations = 0; ///< of the projections' conjugate-gradient solves
-    /// New points outside the old mesh (a remeshed boundary cuts corners), evaluated at a point pulled inside.
+    /// New points outside the old mesh (a remeshed boundary cuts corners), evaluated at a point pulled
+    /// inside.
     unsigned long long points_pulled_inside = 0;
   };
 

@@ -1,10 +1,10 @@
 // parameter_files/lunar_psi2.prm is the reference case on the Moon: every
 // entry as in reference_psi2.prm but Environment/Gravity (1.62 m/s^2) and
-// the output directory, so that the lab/Moon comparison of the README
+// the output directory, so that the lab/Moon comparison of docs/measurements.md (Lunar conditions)
 // compares gravity alone, also after the reference file changes.
 //
 // Oracles: the reference file itself (entry by entry, as the parameter
-// handler reads both), and the closed-form figures the README reports.
+// handler reads both), and the closed-form figures docs/measurements.md reports (Lunar conditions).
 
 #include "app/parameter_file.h"
 #include "blow_sequence/closed_form_study.h"
@@ -80,7 +80,7 @@ TEST(LunarParameterFile, IsTheReferenceCaseWithLunarGravity)
   EXPECT_EQ(lunar, reference);
 }
 
-// The README's closed-form figures, lab against Moon, to the 0.01 mm and
+// The closed-form figures of docs/measurements.md (Lunar conditions), lab against Moon, to the 0.01 mm and
 // the whole impact they are given to.
 TEST(LunarParameterFile, GivesTheReportedClosedFormCurves)
 {

@@ -26,7 +26,7 @@
 // 1: -1.07e-3 J). All four remeshes are taken (Reject a worse mesh =
 // false): with the rejection the one after blow 3 is refused, and blow 4 on
 // the kept mesh shows the rattling again without any vertex off the nose
-// (-0.56 % of W, README, Remeshing: still open).
+// (-0.56 % of W, docs/measurements.md, Remeshing: still open).
 // - Without remeshing there is no remeshing.csv.
 
 #include "tests/support/penetrator_run_support.h"
@@ -136,7 +136,8 @@ namespace
       {
         const auto &row = blows.rows[blow];
         EXPECT_GT(row.at("increment_m"), 0.0) << "blow " << blow;
-        // As on the fixed mesh (README: 2-3e-3 W with re-landings); measured at most 2.3e-3 W.
+        // As on the fixed mesh (docs/measurements.md, Energy audit residuals: 2-3e-3 W with re-landings);
+        // measured at most 2.3e-3 W.
         EXPECT_LE(std::abs(row.at("energy_residual_J")), 3e-3 * impact_energy) << "blow " << blow;
         // The fixed mesh's peaks reach 681 N, the remeshed blows' 757 N.
         EXPECT_LT(row.at("peak_force_N"), 900.0) << "blow " << blow;

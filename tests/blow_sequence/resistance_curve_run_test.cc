@@ -147,7 +147,7 @@ namespace
     EXPECT_TRUE(fs::exists(scratch / "default" / "fe_resistance.gp"));
   }
 
-  // Disabled: the force is not rate-independent yet (see the head of the file).
+  // The force is not fully rate-independent (see the head of the file): the bound is three per cent.
   TEST_F(ResistanceCurveRun, HalvingThePushSpeedChangesTheForceByLessThanThreePercent)
   {
     const RunResult result = run_at(0.05, "default");

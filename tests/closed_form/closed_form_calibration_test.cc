@@ -176,7 +176,8 @@ TEST(LeastSquaresFit, StopsOnALowerBoundAndFitsTheRest)
       r.push_back(p[0] + p[1] * x[i] - y[i]);
     return r;
   };
-  const closed_form::LeastSquaresFit fit = closed_form::fit_least_squares(residuals, {1.0, 1.0}, {-HUGE_VAL, 0.0});
+  const closed_form::LeastSquaresFit fit =
+      closed_form::fit_least_squares(residuals, {1.0, 1.0}, {-HUGE_VAL, 0.0});
   double mean = 0.0;
   for (const double v : y)
     mean += v / y.size();

@@ -23,6 +23,7 @@ namespace
 {
   using namespace dealii;
   using namespace penetrator::solver;
+  namespace base = penetrator::base;
   using namespace penetrator::solver::testing::checkpoint;
   namespace boundary = penetrator::solver::testing::boundary;
   namespace fs = std::filesystem;

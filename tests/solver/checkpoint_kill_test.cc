@@ -28,6 +28,7 @@ namespace
 {
   using namespace dealii;
   using namespace penetrator::solver;
+  using namespace penetrator::base;
   using namespace penetrator::solver::testing::checkpoint;
   namespace boundary = penetrator::solver::testing::boundary;
   namespace fs = std::filesystem;

@@ -1,6 +1,6 @@
 // A heavy rigid flat punch settling on an elastic half-space by contact
 // (axisymmetric), against Boussinesq-Sneddon's settlement, as
-// test_rigid_punch.cc does with the settlement prescribed instead.
+// rigid_punch_test.cc does with the settlement prescribed instead.
 
 #include "geometry/rigid_surface.h"
 #include "solver/explicit_dynamics.h"
@@ -45,15 +45,15 @@ namespace
 // Oracle: Sneddon's settlement of a smooth rigid flat punch of radius a,
 // w = P (1 - nu^2) / (2 a E), less Boussinesq's settlement at the fixed
 // bottom H = 40 a, P (1 + nu) (3 - 2 nu) / (2 pi E H), as in
-// test_rigid_punch.cc. The punch is a body of weight M g dropped from rest
+// rigid_punch_test.cc. The punch is a body of weight M g dropped from rest
 // onto the surface, frictionless; it swings about the static settlement as
 // delta(t) = w (1 - cos(omega t)) (smooth start: the force rises from zero
 // with zero rate). M is chosen so that the first peak comes after 8 P-wave
-// transits of the domain, as slow as test_rigid_punch.cc's ramp; the soil
+// transits of the domain, as slow as rigid_punch_test.cc's ramp; the soil
 // settlement under the centre and the contact force, averaged over two
 // transits about the peak, give the stiffness compared with Sneddon's.
 // The punch's radius is half a cell beyond a = 0.1 m, so the same 17 surface
-// nodes carry it as in test_rigid_punch.cc (whose discrete edge makes the
+// nodes carry it as in rigid_punch_test.cc (whose discrete edge makes the
 // mesh 1.6 % stiffer than Sneddon). The penalty lets the nodes penetrate the
 // punch by about 3 % of the settlement (h / (4 alpha a)), more at the
 // edge, which softens the punch's rim slightly. Tolerance: 3 %, as there.

@@ -1,6 +1,6 @@
 // Cundall's local damping (ExplicitDynamics::set_local_damping), the settling
 // of a blow. A fixed-base elastic cylinder vibrating freely (as in
-// test_energy_conservation) is damped.
+// energy_conservation_test.cc) is damped.
 // Oracles: conservation of energy and the definition of rest. With the
 // damping's work booked, the audit residual stays at round-off (the same
 // algebra as for every other force); the vibration's energy ends up as damping

@@ -176,9 +176,8 @@ TEST(Penetration3D, DISABLED_StudyBlowOneDepthIncrementMatchesTheAxisymmetricMod
   EXPECT_LT(difference, in_plane + azimuthal);
   EXPECT_LT(difference_twice_the_layers, difference);
   EXPECT_LT(difference_twice_the_layers, in_plane);
-  // The 3D audit closes like the 2D one: README, up to 2.2e-3 W a blow on
-  // the coarse case, mostly the penalty contact's entries and exits, of
-  // which the 3D mesh has many more nodes; 1e-2 W would miss no term of the
-  // balance larger than 1 % of the blow.
+  // The 3D audit closes like the 2D one: docs/measurements.md, Energy audit residuals: up to 2.2e-3 W a blow
+  // on the coarse case, mostly the penalty contact's entries and exits, of which the 3D mesh has many more
+  // nodes; 1e-2 W would miss no term of the balance larger than 1 % of the blow.
   EXPECT_LT(std::abs(quarter.struck.energy_residual), 1e-2 * run.impacts.impact_energy);
 }
