@@ -1,3 +1,4 @@
+add_gtest(blow_rules_test SOURCES blow_rules_test.cc DEPENDS blow_sequence GTest::gtest_main)
 add_gtest(plastic_zone_outputs_test SOURCES plastic_zone_outputs_test.cc DEPENDS blow_sequence GTest::gtest_main)
 add_gtest(impact_outputs_test SOURCES impact_outputs_test.cc DEPENDS blow_sequence GTest::gtest_main)
 add_gtest(lunar_parameter_file_test SOURCES lunar_parameter_file_test.cc DEPENDS app GTest::gtest_main)
