@@ -238,19 +238,8 @@ namespace penetrator::solver
   void ExplicitDynamics<dim>::Implementation::compute_accelerations_and_energies(const double time_step,
                                                                                  const bool accumulate_work)
   {
-    // The far-field springs act on the displacement since the start (the
-    // supports carry the initial stress).
-    for (unsigned int a = 0; a < absorbing_nodes.size(); ++a)
-      {
-        const auto &dofs = node_dofs[absorbing_nodes[a]];
-        for (unsigned int i = 0; i < dim; ++i)
-          {
-            double force = 0.0;
-            for (unsigned int j = 0; j < dim; ++j)
-              force -= absorbing_stiffness[a][i][j] * displacement.local_element(dofs[j]);
-            spring_force[dofs[i]] = force;
-          }
-      }
+    // The far-field spring forces were computed by assemble_external_forces(),
+    // before the nodal-force callback, so that it can see them (free_nodal_forces()).
 
     // The drive supplies whatever force moves its nodes as prescribed; it enters
     // as an external force on them.
@@ -348,6 +337,45 @@ namespace penetrator::solver
     energy.step_change_energy += totals[step_change];
     for (unsigned int component = 0; component < dim; ++component)
       drives[component].reaction = totals[n_terms + component];
+  }
+
+  template <int dim>
+  void ExplicitDynamics<dim>::Implementation::compute_spring_forces()
+  {
+    // The far-field springs act on the displacement since the start (the
+    // supports carry the initial stress).
+    for (unsigned int a = 0; a < absorbing_nodes.size(); ++a)
+      {
+        const auto &dofs = node_dofs[absorbing_nodes[a]];
+        for (unsigned int i = 0; i < dim; ++i)
+          {
+            double force = 0.0;
+            for (unsigned int j = 0; j < dim; ++j)
+              force -= absorbing_stiffness[a][i][j] * displacement.local_element(dofs[j]);
+            spring_force[dofs[i]] = force;
+          }
+      }
+  }
+
+  template <int dim>
+  void ExplicitDynamics<dim>::free_nodal_forces(std::vector<Tensor<1, dim>> &forces,
+                                                std::vector<std::array<bool, dim>> &free_directions) const
+  {
+    const Implementation &m = *impl;
+    const unsigned int n_nodes = m.node_dofs.size();
+    forces.assign(n_nodes, Tensor<1, dim>());
+    free_directions.resize(n_nodes);
+    for (unsigned int n = 0; n < n_nodes; ++n)
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          const unsigned int k = m.node_dofs[n][d];
+          free_directions[n][d] = !m.constrained[k];
+          // external_force holds the tractions only while the callback runs.
+          forces[n][d] = m.constrained[k] ? 0.0
+                                           : m.external_force.local_element(k) + m.support_force[k] +
+                                                 m.spring_force[k] + m.gravity_force[k] + m.held_load[k] -
+                                                 m.internal_force.local_element(k);
+        }
   }
 
   template <int dim>
@@ -544,6 +572,8 @@ namespace penetrator::solver
       }
   }
 
+  template void ExplicitDynamics<2>::Implementation::compute_spring_forces();
+  template void ExplicitDynamics<3>::Implementation::compute_spring_forces();
   template void ExplicitDynamics<2>::Implementation::assemble_internal_forces(double, bool);
   template void ExplicitDynamics<2>::Implementation::compute_accelerations_and_energies(double, bool);
   template void ExplicitDynamics<3>::Implementation::assemble_internal_forces(double, bool);

@@ -9,6 +9,7 @@
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
 #include <deal.II/base/types.h>
+#include <array>
 #include <functional>
 #include <iosfwd>
 #include <memory>
@@ -94,6 +95,18 @@ namespace penetrator::solver
         const std::function<materials::MaterialPointState(const dealii::Point<dim> &position)> &state_at);
     void add_boundary_traction(dealii::types::boundary_id boundary_id, const TractionFunction &traction);
     void set_nodal_force_callback(const NodalForceCallback &callback);
+    /**
+     * For a NodalForceCallback that constrains the nodes (kinematic contact),
+     * to be called from inside it: every owned node's force (N, in the
+     * callback's order) from everything but the callback, at the callback's
+     * positions: tractions, supports, far-field springs, gravity, held load,
+     * minus the internal force; and which of its components move freely (not
+     * on the axis, not driven). The next acceleration of a free component is
+     * (this force + the callback's force) / mass, before local damping and,
+     * at the dashpot nodes, the dashpots. Zero for a held component.
+     */
+    void free_nodal_forces(std::vector<dealii::Tensor<1, dim>> &forces,
+                           std::vector<std::array<bool, dim>> &free_directions) const;
     /// Lumped mass (kg; axisymmetric: of the whole ring) of each locally owned node, in the order of the
     /// NodalForceCallback's vectors.
     std::vector<double> owned_node_masses() const;

@@ -189,6 +189,7 @@ namespace penetrator::solver
     if (!tractions.empty())
       external_force.compress(VectorOperation::add);
 
+    compute_spring_forces();
     if (nodal_force_callback)
       {
         const unsigned int n_nodes = node_dofs.size();

@@ -159,6 +159,8 @@ namespace penetrator::solver
     void compute_lumped_mass();
     /// Nodal weights from the lumped masses.
     void compute_gravity_force();
+    /// The far-field springs' forces from the current displacement, into spring_force.
+    void compute_spring_forces();
     void setup_boundaries();
     std::vector<FacePoint> collect_face_points(const std::vector<types::boundary_id> &boundary_ids) const;
     /// Internal forces at the current configuration; with a nonzero step also the material update.

@@ -219,8 +219,9 @@ namespace penetrator::solver
   {
   }
 
+  // Not "= default": GCC 12 rejects the explicit instantiation below of a destructor defaulted out of line.
   template <int dim>
-  ExplicitDynamics<dim>::~ExplicitDynamics() = default;
+  ExplicitDynamics<dim>::~ExplicitDynamics() {}
 
   template <int dim>
   void ExplicitDynamics<dim>::set_geostatic_stress(const double k0)
