@@ -11,6 +11,7 @@ add_project_library(solver
     explicit_dynamics_setup.cc
     penetrator_contact.cc
     penetrator_contact_checkpoint.cc
+    penetrator_contact_kinematic.cc
     penetrator_surface_output.cc
     plastic_zone.cc
     state_transfer.cc

@@ -11,6 +11,17 @@ namespace penetrator::solver
   {
     using dealii::Patterns::Double;
     prm.enter_subsection("Contact");
+    prm.declare_entry("Method", "kinematic", dealii::Patterns::Selection("kinematic|penalty"),
+                      "How the soil nodes are kept out of the penetrator and the guide rod. 'kinematic': "
+                      "every step, the force that puts each node the predictor drives into the obstacle "
+                      "back on its surface at the next step, solved together with the penetrator's "
+                      "reaction; perfectly plastic normal impacts (their energy loss is booked as its own "
+                      "audit term), Coulomb friction capped by tan(Interface friction angle) times the "
+                      "normal force, no stiffness and no bound on the time step. 'penalty': springs of "
+                      "stiffness Penalty factor x m omega^2; they chatter on badly graded or remeshed "
+                      "boundaries (the contact mode is a few steps long, and each crossing of the surface "
+                      "mis-books part of the node's kinetic energy). Penalty factor and Tangential penalty "
+                      "ratio apply to 'penalty' only.");
     prm.declare_entry("Penalty factor", "0.5", Double(0.0),
                       "alpha in the normal penalty stiffness k_n = alpha m omega^2 of a soil node of lumped "
                       "mass m, omega = 2 / (stable time step / CFL safety factor) the soil's highest "
@@ -31,6 +42,7 @@ namespace penetrator::solver
   void ContactParameters::parse_parameters(dealii::ParameterHandler &prm)
   {
     prm.enter_subsection("Contact");
+    method = prm.get("Method") == "penalty" ? Method::penalty : Method::kinematic;
     penalty_factor = prm.get_double("Penalty factor");
     tangential_penalty_ratio = prm.get_double("Tangential penalty ratio");
     initial_penetration_tolerance = prm.get_double("Initial penetration tolerance");

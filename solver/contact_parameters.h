@@ -8,7 +8,7 @@ namespace dealii
 namespace penetrator::solver
 {
   /**
-   * Settings of the penalty contact between the soil nodes and the rigid
+   * Settings of the contact between the soil nodes and the rigid
    * obstacle (penetrator and guide rod), subsection "Contact". The friction
    * coefficient is not here: it is tan(Soil/Interface friction angle).
    *
@@ -24,13 +24,31 @@ namespace penetrator::solver
    */
   struct ContactParameters
   {
-    /// alpha above, dimensionless, in (0, 1 / f^2 - 1].
+    /**
+     * How the soil nodes are kept out of the obstacle ("Contact/Method").
+     * kinematic: after each step's predictor the force that puts every
+     * penetrating node back on the surface at the next step is solved for,
+     * with the penetrator's opposite reaction in the same solve (perfectly
+     * plastic in the normal direction, the way explicit codes treat rigid
+     * bodies); no stiffness, so no time-step bound and no contact mode to
+     * chatter; the energy the corrections remove is booked as
+     * ContactEnergies::kinematic_correction_energy. penalty: the springs
+     * below, whose stored energy and trapezoidal work differ at every
+     * crossing of the surface (ContactEnergies::contact_residual()).
+     */
+    enum class Method
+    {
+      kinematic,
+      penalty
+    };
+    Method method = Method::kinematic;
+    /// alpha above, dimensionless, in (0, 1 / f^2 - 1]; penalty method only.
     double penalty_factor = 0.5;
-    /// k_t / k_n, dimensionless, in (0, 1].
+    /// k_t / k_n, dimensionless, in (0, 1]; penalty method only.
     double tangential_penalty_ratio = 0.5;
     /**
      * A start with soil nodes deeper than this inside the penetrator is
-     * refused (m, >= 0): they would be thrown out by the penalty at once.
+     * refused (m, >= 0): they would be thrown out by the contact at once.
      */
     double initial_penetration_tolerance = 1e-5;
 

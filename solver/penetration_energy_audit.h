@@ -28,6 +28,8 @@ namespace penetrator::solver
     double plastic = 0.0;
     double viscous = 0.0;
     double friction = 0.0;
+    /// What the kinematic contact's corrections took out (ContactEnergies::kinematic_correction_energy).
+    double contact_correction = 0.0;
     double absorbed = 0.0;
     /// Settling damping on soil and body.
     double damping = 0.0;
@@ -38,10 +40,12 @@ namespace penetrator::solver
     /// What the remeshes' state transfers added to the soil (EnergyBalance::remeshing_energy).
     double remeshing = 0.0;
 
-    /// input + remeshing + gravity - (kinetic + stored + plastic + viscous + friction + absorbed + damping).
+    /// input + remeshing + gravity - (kinetic + stored + plastic + viscous + friction + contact_correction +
+    /// absorbed + damping).
     double residual() const
     {
-      return input + remeshing + gravity - (kinetic + stored + plastic + viscous + friction + absorbed + damping);
+      return input + remeshing + gravity -
+             (kinetic + stored + plastic + viscous + friction + contact_correction + absorbed + damping);
     }
   };
 
@@ -56,6 +60,7 @@ namespace penetrator::solver
     e.plastic = soil.plastic_dissipation;
     e.viscous = soil.viscous_dissipation;
     e.friction = contact.friction_dissipation;
+    e.contact_correction = contact.kinematic_correction_energy;
     e.absorbed = soil.absorbed;
     e.damping = soil.damping_work + contact.body_damping_work;
     e.gravity = soil.gravity_work + soil.held_load_work + soil.support_work + contact.body_gravity_work;

@@ -19,30 +19,6 @@ namespace penetrator::solver
   namespace
   {
     constexpr double radians_per_degree = 3.14159265358979323846 / 180.0;
-
-    enum class Obstacle : unsigned char
-    {
-      none,
-      guide_rod,
-      penetrator
-    };
-
-    /// Distance from the axis (the last coordinate) and the unit vector away from it.
-    template <int dim>
-    double radial_direction(const Point<dim> &x, Tensor<1, dim> &direction)
-    {
-      double r_squared = 0.0;
-      for (unsigned int d = 0; d + 1 < dim; ++d)
-        r_squared += x[d] * x[d];
-      const double r = std::sqrt(r_squared);
-      direction = Tensor<1, dim>();
-      if (r > 0.0)
-        for (unsigned int d = 0; d + 1 < dim; ++d)
-          direction[d] = x[d] / r;
-      else
-        direction[0] = 1.0;
-      return r;
-    }
   } // namespace
 
 
@@ -101,6 +77,42 @@ namespace penetrator::solver
     penetration.assign(masses.size(), 0.0);
 
     body_energies.body_kinetic = body_energies.body_kinetic_input = body_kinetic(state.previous_time_step);
+  }
+
+  template <int dim>
+  Obstacle PenetratorContact<dim>::Implementation::closest_obstacle(const Point<dim> &x, double &gap,
+                                                                    Tensor<1, dim> &normal,
+                                                                    std::int64_t &n_started_inside,
+                                                                    double &deepest_start) const
+  {
+    gap = std::numeric_limits<double>::infinity();
+    normal = Tensor<1, dim>();
+    Obstacle obstacle = Obstacle::none;
+    if (guide_rod_radius > 0.0)
+      {
+        gap = radial_direction(x, normal) - guide_rod_radius;
+        obstacle = Obstacle::guide_rod;
+      }
+    Tensor<1, dim> lateral_offset = state.position;
+    lateral_offset[dim - 1] = 0.0;
+    const Point<dim> body_frame_point = x - lateral_offset;
+    if (near_penetrator(body_frame_point))
+      {
+        const geometry::SurfaceProjection<dim> projection =
+            surface.project(body_frame_point, state.position[dim - 1]);
+        if (projection.signed_distance < gap)
+          {
+            gap = projection.signed_distance;
+            normal = projection.outward_normal;
+            obstacle = Obstacle::penetrator;
+          }
+        if (!checked_start && projection.signed_distance < -parameters.initial_penetration_tolerance)
+          {
+            n_started_inside += 1;
+            deepest_start = std::max(deepest_start, -projection.signed_distance);
+          }
+      }
+    return obstacle;
   }
 
   template <int dim>
@@ -236,16 +248,17 @@ namespace penetrator::solver
   ContactEnergies PenetratorContact<dim>::energies() const
   {
     const Implementation &m = *impl;
-    const double local[5] = {m.local_stored, m.local_friction, m.local_work_on_soil, m.local_penalty_update,
-                             m.local_rod_work};
-    double global[5];
-    MPI_Allreduce(local, global, 5, MPI_DOUBLE, MPI_SUM, m.communicator);
+    const double local[6] = {m.local_stored, m.local_friction, m.local_work_on_soil, m.local_penalty_update,
+                             m.local_rod_work, m.local_correction};
+    double global[6];
+    MPI_Allreduce(local, global, 6, MPI_DOUBLE, MPI_SUM, m.communicator);
     ContactEnergies energies = m.body_energies;
     energies.stored_penalty_energy = global[0];
     energies.friction_dissipation = global[1];
     energies.work_on_soil = global[2];
     energies.penalty_update_energy = global[3];
     energies.rod_work_on_soil = global[4];
+    energies.kinematic_correction_energy = global[5];
     return energies;
   }
 
@@ -268,11 +281,7 @@ namespace penetrator::solver
       m.advance_body(time_step);
     const Tensor<1, dim> displacement = body_displacement + m.state.position;
 
-    Tensor<1, dim> lateral_offset = m.state.position;
-    lateral_offset[dim - 1] = 0.0;
-    const double tip = m.state.position[dim - 1];
     const double kt_ratio = m.parameters.tangential_penalty_ratio;
-    const double tolerance = m.parameters.initial_penetration_tolerance;
 
     // Forces on the body (dim, in units of force_quantum), active nodes,
     // nodes started inside: one reduction per step. Integers add exactly in
@@ -281,33 +290,14 @@ namespace penetrator::solver
     std::array<std::int64_t, dim + 3> local_sums = {};
     double deepest_start = 0.0;
     m.local_stored = 0.0;
+    if (m.parameters.method == ContactParameters::Method::kinematic)
+      m.kinematic_forces(time_step, displacement, positions, velocities, forces, local_sums, deepest_start);
+    else
     for (unsigned int i = 0; i < n_nodes; ++i)
       {
-        const Point<dim> &x = positions[i];
-        double gap = std::numeric_limits<double>::infinity();
+        double gap;
         Tensor<1, dim> normal;
-        Obstacle obstacle = Obstacle::none;
-        if (m.guide_rod_radius > 0.0)
-          {
-            gap = radial_direction(x, normal) - m.guide_rod_radius;
-            obstacle = Obstacle::guide_rod;
-          }
-        const Point<dim> body_frame_point = x - lateral_offset;
-        if (m.near_penetrator(body_frame_point))
-          {
-            const geometry::SurfaceProjection<dim> projection = m.surface.project(body_frame_point, tip);
-            if (projection.signed_distance < gap)
-              {
-                gap = projection.signed_distance;
-                normal = projection.outward_normal;
-                obstacle = Obstacle::penetrator;
-              }
-            if (!m.checked_start && projection.signed_distance < -tolerance)
-              {
-                local_sums[dim + 1] += 1;
-                deepest_start = std::max(deepest_start, -projection.signed_distance);
-              }
-          }
+        const Obstacle obstacle = m.closest_obstacle(positions[i], gap, normal, local_sums[dim + 1], deepest_start);
 
         Tensor<1, dim> force;
         Tensor<1, dim> &history = m.tangential_force[i];
@@ -486,7 +476,8 @@ namespace penetrator::solver
     std::int64_t local[2] = {0, 0};
     for (unsigned int i = 0; i < m.last_positions.size(); ++i)
       {
-        if (!(m.penetration[i] > 0.0))
+        // Nodes that carry a force (for either method: the penalty's iff it penetrates).
+        if (m.previous_force[i] == Tensor<1, dim>())
           continue;
         const Point<dim> &x = m.last_positions[i];
         double rod_gap = std::numeric_limits<double>::infinity();

@@ -65,12 +65,26 @@ namespace penetrator::solver
    */
   struct ContactEnergies
   {
-    /// Work of the capped tangential forces on the slip, plus the stick springs' energy when a node lets go.
+    /**
+     * Penalty: work of the capped tangential forces on the slip, plus the
+     * stick springs' energy when a node lets go. Kinematic: the midpoint-rule
+     * work of the tangential forces on the relative motion, with the sign of a dissipation.
+     */
     double friction_dissipation = 0.0;
     /// Normal penalty springs 1/2 k_n g^2 plus tangential stick springs 1/2 |f_t|^2 / k_t, now.
     double stored_penalty_energy = 0.0;
     /// Work of the contact forces on the soil (the engine books the same work in its external_work).
     double work_on_soil = 0.0;
+    /**
+     * Kinematic contact (ContactParameters::Method::kinematic): the energy
+     * the corrections took out of the soil and the body, the midpoint-rule
+     * work -1/2 (f_n^k + f_n^{k+1}) . (du_node - du_body) of the normal
+     * forces on the relative motion, summed over the nodes and steps; >= 0
+     * up to the time discretisation (each correction is a perfectly plastic
+     * impact: a node of mass m hitting a resting body of mass M at speed v
+     * loses 1/2 m M / (m + M) v^2). 0 for the penalty.
+     */
+    double kinematic_correction_energy = 0.0;
     /// The guide rod's part of work_on_soil.
     double rod_work_on_soil = 0.0;
     /// Work of the contact forces on the body.
@@ -108,8 +122,8 @@ namespace penetrator::solver
      */
     double contact_residual() const
     {
-      return work_on_soil + work_on_body + stored_penalty_energy + friction_dissipation -
-             penalty_update_energy;
+      return work_on_soil + work_on_body + stored_penalty_energy + friction_dissipation +
+             kinematic_correction_energy - penalty_update_energy;
     }
     /// The body's own audit: zero to round-off.
     double body_residual() const
@@ -120,7 +134,7 @@ namespace penetrator::solver
   };
 
   /**
-   * Penalty contact with Coulomb friction between the soil nodes of an
+   * Contact with Coulomb friction (kinematic or penalty, ContactParameters::Method) between the soil nodes of an
    * ExplicitDynamics engine and a rigid obstacle: the union of a rigid body
    * bounded by a RigidSurfaceQuery (the penetrator, moving with the body: a
    * RigidSurface, or in 3D a RevolvedSurface of the meridian) and a
@@ -140,6 +154,11 @@ namespace penetrator::solver
    * the normal force (slip); the rod is frictionless. The
    * forces on the penetrator are summed over all ranks into its acceleration
    * a = F / M - g e_z, restricted to the free directions.
+   *
+   * That is the penalty method. The kinematic method (the default) replaces
+   * the springs by the force that puts the node on the obstacle's surface at
+   * the next step, solved with the body's reaction
+   * (penetrator_contact_kinematic.cc); update_penalty() then does nothing.
    *
    * Penalty stiffness and its stability bound: see ContactParameters; the
    * frequency omega is taken from the engine's stable step when the contact

@@ -2,6 +2,8 @@
 #include "base/rank_failure.h"
 #include "solver/penetrator_contact_implementation.h"
 
+#include <deal.II/base/mpi.h>
+
 #include <array>
 #include <cstdint>
 #include <istream>
@@ -17,15 +19,15 @@ namespace penetrator::solver
   namespace
   {
     const std::string contact_state_kind = "penetrator contact state";
-    constexpr std::uint32_t contact_state_version = 1;
+    constexpr std::uint32_t contact_state_version = 2; // 2: kinematic contact (method, correction energy)
 
     // save_state() writes ContactEnergies field by field: a field added to it must be saved too.
-    static_assert(sizeof(ContactEnergies) == 12 * sizeof(double),
+    static_assert(sizeof(ContactEnergies) == 13 * sizeof(double),
                   "ContactEnergies changed: update PenetratorContact::save_state() and load_state()");
 
-    std::array<double *, 12> energy_fields(ContactEnergies &e)
+    std::array<double *, 13> energy_fields(ContactEnergies &e)
     {
-      return {{&e.friction_dissipation, &e.stored_penalty_energy, &e.work_on_soil, &e.rod_work_on_soil,
+      return {{&e.friction_dissipation, &e.kinematic_correction_energy, &e.stored_penalty_energy, &e.work_on_soil, &e.rod_work_on_soil,
                &e.work_on_body, &e.penalty_update_energy, &e.body_kinetic, &e.body_kinetic_input,
                &e.body_gravity_work, &e.body_damping_work, &e.body_step_change_energy, &e.drive_work}};
     }
@@ -93,7 +95,8 @@ namespace penetrator::solver
       write_tensor(out, *tensor);
     for (const double value :
          {m.state.previous_time_step, m.initial_tip_height, m.last_time, m.rod_force, m.body_damping,
-          m.local_friction, m.local_stored, m.local_work_on_soil, m.local_penalty_update, m.local_rod_work})
+          m.local_friction, m.local_stored, m.local_work_on_soil, m.local_penalty_update, m.local_rod_work,
+          m.local_correction})
       out.value(value);
     ContactEnergies body_energies = m.body_energies;
     for (const double *value : energy_fields(body_energies))
@@ -125,7 +128,8 @@ namespace penetrator::solver
         if (base::BinaryReader(payload, "the " + contact_state_kind).string() != state_signature())
           throw std::invalid_argument(
               "it was written for another setup: another rank count or partition of the soil's nodes, "
-              "another penetrator mass or weight, guide rod, friction angle, penalty factor or CFL factor");
+              "another penetrator mass or weight, guide rod, friction angle, contact method, penalty factor or CFL "
+              "factor");
         base::BinaryReader in(payload, "the " + contact_state_kind);
         in.string();
         for (Tensor<1, dim> *tensor : {&m.state.position, &m.state.velocity, &m.state.acceleration,
@@ -133,7 +137,7 @@ namespace penetrator::solver
           read_tensor(in, *tensor);
         for (double *value : {&m.state.previous_time_step, &m.initial_tip_height, &m.last_time, &m.rod_force,
                               &m.body_damping, &m.local_friction, &m.local_stored, &m.local_work_on_soil,
-                              &m.local_penalty_update, &m.local_rod_work})
+                              &m.local_penalty_update, &m.local_rod_work, &m.local_correction})
           *value = in.value<double>();
         for (double *value : energy_fields(m.body_energies))
           *value = in.value<double>();
@@ -175,6 +179,7 @@ namespace penetrator::solver
       out.value(value);
     for (const bool free : m.body.free_directions)
       out.value<std::uint8_t>(free);
+    out.value<std::uint8_t>(static_cast<std::uint8_t>(m.parameters.method));
     return out.bytes();
   }
 

@@ -8,12 +8,39 @@
 #include "solver/penetrator_contact.h"
 
 #include <array>
+#include <cmath>
+#include <cstdint>
 #include <vector>
 
 namespace penetrator::solver
 {
   using dealii::Point;
   using dealii::Tensor;
+
+  /// What a soil node touches.
+  enum class Obstacle : unsigned char
+  {
+    none,
+    guide_rod,
+    penetrator
+  };
+
+  /// Distance from the axis (the last coordinate) and the unit vector away from it.
+  template <int dim>
+  double radial_direction(const Point<dim> &x, Tensor<1, dim> &direction)
+  {
+    double r_squared = 0.0;
+    for (unsigned int d = 0; d + 1 < dim; ++d)
+      r_squared += x[d] * x[d];
+    const double r = std::sqrt(r_squared);
+    direction = Tensor<1, dim>();
+    if (r > 0.0)
+      for (unsigned int d = 0; d + 1 < dim; ++d)
+        direction[d] = x[d] / r;
+    else
+      direction[0] = 1.0;
+    return r;
+  }
 
   template <int dim>
   struct PenetratorContact<dim>::Implementation
@@ -49,6 +76,28 @@ namespace penetrator::solver
         }
       return true;
     }
+
+    /**
+     * The obstacle nearest to the soil-frame point @p x: the rod or the
+     * penetrator (at the body's current position), with the signed distance
+     * (infinite for none) and the obstacle's outward normal. Before the
+     * start check, counts in @p n_started_inside the points deeper inside
+     * the penetrator than the tolerance and their deepest penetration.
+     */
+    Obstacle closest_obstacle(const Point<dim> &x, double &gap, Tensor<1, dim> &normal,
+                              std::int64_t &n_started_inside, double &deepest_start) const;
+
+    /**
+     * The kinematic method's forces on the owned nodes (penetrator_contact_kinematic.cc):
+     * fills @p forces, the nodes' histories and this rank's energy terms for
+     * a step of @p time_step in which the body moved by @p body_displacement,
+     * and adds to @p local_sums what apply() sums over the ranks (the forces
+     * on the body, the active nodes, the rod's force, in force quanta). Collective.
+     */
+    void kinematic_forces(double time_step, const Tensor<1, dim> &body_displacement,
+                          const std::vector<Point<dim>> &positions,
+                          const std::vector<Tensor<1, dim>> &velocities, std::vector<Tensor<1, dim>> &forces,
+                          std::array<std::int64_t, dim + 3> &local_sums, double &deepest_start);
 
     void update_penalty();
     void advance_body(double time_step);
@@ -90,7 +139,10 @@ namespace penetrator::solver
     unsigned int n_active = 0;
     /// This rank's share; summed in energies().
     double local_friction = 0.0, local_stored = 0.0, local_work_on_soil = 0.0, local_penalty_update = 0.0,
-           local_rod_work = 0.0;
+           local_rod_work = 0.0, local_correction = 0.0;
+    /// The kinematic method's work space: the engine's other forces on the nodes and their free directions.
+    std::vector<Tensor<1, dim>> free_forces;
+    std::vector<std::array<bool, dim>> free_node_directions;
     /// The body's terms, the same on every rank.
     ContactEnergies body_energies;
 
