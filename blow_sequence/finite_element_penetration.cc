@@ -180,6 +180,7 @@ namespace penetrator::blow_sequence
     record.damping_work = a.damping - b.damping;
     record.phases = phases;
     record.friction_work = a.friction - b.friction;
+    record.contact_correction_work = a.contact_correction - b.contact_correction;
     record.absorbed = a.absorbed - b.absorbed;
     record.elastic_energy_change = a.stored - b.stored;
     record.kinetic_energy_change = a.kinetic - b.kinetic;

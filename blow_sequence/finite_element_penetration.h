@@ -47,6 +47,8 @@ namespace penetrator::blow_sequence
     double impact_energy = 0.0; ///< kinetic energy the blow gave the penetrator, J
     double plastic_work = 0.0;
     double friction_work = 0.0;
+    /// Energy the kinematic contact's corrections took out (perfectly plastic node impacts), J; 0 for the penalty.
+    double contact_correction_work = 0.0;
     double absorbed = 0.0;              ///< by the absorbing far boundaries
     double elastic_energy_change = 0.0; ///< soil stresses, far-field springs and contact springs
     double kinetic_energy_change = 0.0; ///< soil and penetrator, after the strike to rest
@@ -57,7 +59,7 @@ namespace penetrator::blow_sequence
     /// Work of the settling damping on soil and penetrator.
     double damping_work = 0.0;
     /**
-     * impact_energy - (plastic + viscous + friction + absorbed + elastic
+     * impact_energy - (plastic + viscous + friction + contact correction + absorbed + elastic
      * change + kinetic change - gravity work), every term booked where it
      * arises: what the audit cannot account for (time discretisation, and
      * any error in the forces or the stress update).

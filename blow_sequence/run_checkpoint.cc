@@ -16,11 +16,11 @@ namespace penetrator::blow_sequence
 
     const std::string run_state_file_name = "run_state.bin";
     const std::string run_state_kind = "penetrator run state";
-    constexpr std::uint32_t run_state_version = 1;
+    constexpr std::uint32_t run_state_version = 2; // 2: BlowRecord::contact_correction_work
 
     // The records are saved field by field (visit_fields): a field added to them must be visited too.
     static_assert(
-        sizeof(BlowPhases) == 48 && sizeof(BlowRecord) == 224 && sizeof(RemeshRecord) == 376,
+        sizeof(BlowPhases) == 48 && sizeof(BlowRecord) == 232 && sizeof(RemeshRecord) == 384,
         "BlowRecord, BlowPhases or RemeshRecord changed: update visit_fields() in run_checkpoint.cc");
 
     /// Calls @p visit with every field of @p record, in a fixed order (Record may be const).
@@ -35,6 +35,7 @@ namespace penetrator::blow_sequence
                           &r.impact_energy,
                           &r.plastic_work,
                           &r.friction_work,
+                          &r.contact_correction_work,
                           &r.absorbed,
                           &r.elastic_energy_change,
                           &r.kinetic_energy_change,
