@@ -28,6 +28,7 @@ add_gtest(energy_audit_variable_step_test SOURCES energy_audit_variable_step_tes
 add_gtest(inverted_element_mpi_test SOURCES inverted_element_mpi_test.cc DEPENDS solver solver_test_main LABELS unit MPI_RANKS 2 TIMEOUT 60)
 add_gtest(contact_sliding_block_test SOURCES contact_sliding_block_test.cc DEPENDS solver solver_test_main LABELS unit)
 add_gtest(contact_energy_test SOURCES contact_energy_test.cc DEPENDS solver solver_test_main LABELS unit)
+add_gtest(contact_kinematic_test SOURCES contact_kinematic_test.cc DEPENDS solver solver_test_main LABELS unit)
 add_gtest(contact_prescribed_velocity_test SOURCES contact_prescribed_velocity_test.cc DEPENDS solver solver_test_main LABELS unit)
 add_gtest(contact_refusals_test SOURCES contact_refusals_test.cc DEPENDS solver solver_test_main LABELS unit)
 add_gtest(contact_mpi_test SOURCES contact_mpi_test.cc DEPENDS solver solver_test_main LABELS unit MPI_RANKS 2 TIMEOUT 120)

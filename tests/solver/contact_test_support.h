@@ -127,11 +127,12 @@ namespace penetrator::solver::testing
     struct Setup
     {
       Setup(const dealii::Triangulation<2> &mesh, MPI_Comm communicator, const double speed,
-            const std::optional<double> tip_height = std::nullopt)
+            const std::optional<double> tip_height = std::nullopt,
+            const ContactParameters &contact_parameters = ContactParameters())
           : engine(mesh, parameters, soil)
           , meridian(geometry::mesh_penetrator_meridian(shape(), 0.001))
           , surface(meridian)
-          , contact(engine, communicator, surface, guide_rod_radius, ContactParameters(),
+          , contact(engine, communicator, surface, guide_rod_radius, contact_parameters,
                     interface_friction_angle, parameters.cfl_safety_factor, penetrator(),
                     start(speed, tip_height))
       {
