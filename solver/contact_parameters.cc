@@ -11,7 +11,7 @@ namespace penetrator::solver
   {
     using dealii::Patterns::Double;
     prm.enter_subsection("Contact");
-    prm.declare_entry("Method", "kinematic", dealii::Patterns::Selection("kinematic|penalty"),
+    prm.declare_entry("Method", "penalty", dealii::Patterns::Selection("kinematic|penalty"),
                       "How the soil nodes are kept out of the penetrator and the guide rod. 'kinematic': "
                       "every step, the force that puts each node the predictor drives into the obstacle "
                       "back on its surface at the next step, solved together with the penetrator's "

@@ -41,7 +41,8 @@ namespace penetrator::solver
       kinematic,
       penalty
     };
-    Method method = Method::kinematic;
+    /// penalty until the reference case remeshed after every blow confirms the kinematic one (issue 23).
+    Method method = Method::penalty;
     /// alpha above, dimensionless, in (0, 1 / f^2 - 1]; penalty method only.
     double penalty_factor = 0.5;
     /// k_t / k_n, dimensionless, in (0, 1]; penalty method only.

@@ -155,7 +155,7 @@ namespace penetrator::solver
    * forces on the penetrator are summed over all ranks into its acceleration
    * a = F / M - g e_z, restricted to the free directions.
    *
-   * That is the penalty method. The kinematic method (the default) replaces
+   * That is the penalty method (the default). The kinematic method replaces
    * the springs by the force that puts the node on the obstacle's surface at
    * the next step, solved with the body's reaction
    * (penetrator_contact_kinematic.cc); update_penalty() then does nothing.

@@ -142,14 +142,16 @@ TEST(KinematicContact, DistortedMeshImpactDoesNotChatter)
 {
   Triangulation<2> regular_mesh;
   geometry::create_triangulation(impact::soil_mesh(), regular_mesh);
-  impact::Setup regular(regular_mesh, MPI_COMM_SELF, 2.0);
+  ContactParameters kinematic_parameters;
+  kinematic_parameters.method = ContactParameters::Method::kinematic;
+  impact::Setup regular(regular_mesh, MPI_COMM_SELF, 2.0, std::nullopt, kinematic_parameters);
   double regular_peak = 0.0;
   while (regular.engine.time() < 3e-3)
     {
       regular.engine.advance();
       regular_peak = std::max(regular_peak, regular.contact.axial_contact_force());
     }
-  std::printf("regular mesh (default method): peak force %.1f N\n", regular_peak);
+  std::printf("regular mesh (kinematic): peak force %.1f N\n", regular_peak);
 
   const auto sound = [&](const ImpactFigures &f) {
     return std::abs(f.residual) < 1e-3 * f.input && std::abs(f.peak_force - regular_peak) < 0.15 * regular_peak;
