@@ -185,7 +185,9 @@ namespace
   {
     fs::create_directories(scratch / "old");
     write(scratch / "old" / "remeshing.csv", "left from an earlier run\n");
-    const RunResult result = run_coarse("subsection Impacts\nset Number of impacts = 1\nend", "old");
+    const RunResult result = run_coarse("subsection Impacts\nset Number of impacts = 1\nend\nsubsection "
+                                        "Remeshing\nset Enable remeshing = false\nend",
+                                        "old");
     ASSERT_EQ(result.exit_status, 0) << result.standard_error;
     EXPECT_FALSE(fs::exists(scratch / "old" / "remeshing.csv"));
   }
