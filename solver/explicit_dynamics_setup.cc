@@ -220,7 +220,8 @@ namespace penetrator::solver
   }
 
   template <int dim>
-  ExplicitDynamics<dim>::~ExplicitDynamics() = default;
+  // Not "= default": GCC 12 rejects the explicit instantiation below of a destructor defaulted out of line.
+  ExplicitDynamics<dim>::~ExplicitDynamics() {}
 
   template <int dim>
   void ExplicitDynamics<dim>::set_geostatic_stress(const double k0)

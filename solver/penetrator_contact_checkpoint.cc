@@ -2,6 +2,8 @@
 #include "base/rank_failure.h"
 #include "solver/penetrator_contact_implementation.h"
 
+#include <deal.II/base/mpi.h>
+
 #include <array>
 #include <cstdint>
 #include <istream>
