@@ -120,11 +120,15 @@ namespace penetrator::blow_sequence
     double stored_energy_before = 0.0; ///< elastic energy of the soil on the old mesh, J
     double stored_energy_after = 0.0;  ///< the same right after the transfer, J
     double mass_before = 0.0;          ///< soil mass, kg
-    double projected_mass = 0.0;       ///< of the projected density on the new mesh before its correction, kg
-    double mass_after = 0.0;           ///< soil mass on the new mesh, kg
-    double remeshing_energy = 0.0;     ///< kinetic plus stored energy the transfer added, J
+    double projected_mass = 0.0; ///< of the transferred density on the new mesh before its correction, kg
+    double mass_after = 0.0;     ///< soil mass on the new mesh, kg
+    /// Kinetic plus stored energy the transfer added, J; the returned energy (released) is part of it.
+    double remeshing_energy = 0.0;
+    /// Elastic energy released by returning transferred stresses onto the yield surface, J
+    /// (StateTransferReport).
+    double returned_energy = 0.0;
+    unsigned long long points_returned = 0; ///< new points whose stress was returned (StateTransferReport)
     unsigned long long points_pulled_inside = 0; ///< new points outside the old mesh (StateTransferReport)
-    unsigned int solver_iterations = 0;          ///< largest CG iteration count of the projections
     /// New boundary vertices put back on the penetrator where the old soil touched it
     /// (geometry::ContactBoundarySnap).
     unsigned int contact_vertices_moved = 0;

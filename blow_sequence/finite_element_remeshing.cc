@@ -90,7 +90,7 @@ namespace penetrator::blow_sequence
         quality_after.min_scaled_jacobian < quality_before.min_scaled_jacobian)
       {
         // A remesh is for a better mesh: a worse one is not worth the
-        // projection's smoothing of the state. The current state is at rest.
+        // transfer's smoothing of the state. The current state is at rest.
         record.accepted = false;
         record.stored_energy_before = record.stored_energy_after = m.soil->stored_elastic_energy();
         record.mass_before = record.projected_mass = record.mass_after = m.soil->total_mass();
@@ -104,15 +104,16 @@ namespace penetrator::blow_sequence
 
     const double bottom_displacement =
         m.soil->mean_boundary_displacement(geometry::soil_boundary_id::bottom, 1);
-    const solver::StateTransferReport transfer =
-        solver::transfer_state(*m.soil, *m.triangulation, *soil, m.communicator);
+    const solver::StateTransferReport transfer = solver::transfer_state(
+        *m.soil, *m.triangulation, *soil, m.parameters.soil.mohr_coulomb, m.communicator);
     record.stored_energy_before = transfer.old_stored_energy;
     record.stored_energy_after = transfer.new_stored_energy;
     record.mass_before = transfer.old_mass;
     record.projected_mass = transfer.projected_mass;
     record.mass_after = transfer.new_mass;
     record.points_pulled_inside = transfer.points_pulled_inside;
-    record.solver_iterations = transfer.largest_solver_iterations;
+    record.returned_energy = transfer.returned_energy;
+    record.points_returned = transfer.points_returned;
     record.remeshing_energy =
         soil->energy_balance().remeshing_energy - m.soil->energy_balance().remeshing_energy;
 

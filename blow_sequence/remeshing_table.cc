@@ -15,7 +15,8 @@ namespace penetrator::blow_sequence
       out << "blow,accepted,cells_before,cells_after,min_scaled_jacobian_before,min_scaled_jacobian_after,"
              "max_aspect_ratio_before,max_aspect_ratio_after,axial_force_before_N,axial_force_after_N,"
              "stored_energy_before_J,stored_energy_after_J,mass_before_kg,projected_mass_kg,mass_after_kg,"
-             "remeshing_energy_J,points_pulled_inside,solver_iterations,contact_vertices_moved,"
+             "remeshing_energy_J,returned_energy_J,points_returned,points_pulled_inside,contact_vertices_"
+             "moved,"
              "largest_contact_move_m,reequilibration_steps,"
              "reequilibration_plastic_work_J,reequilibration_damping_work_J,reequilibration_depth_change_m,"
              "reequilibration_energy_residual_J,wall_time_s\n";
@@ -25,11 +26,11 @@ namespace penetrator::blow_sequence
             << r.max_aspect_ratio_before << ',' << r.max_aspect_ratio_after << ',' << r.axial_force_before
             << ',' << r.axial_force_after << ',' << r.stored_energy_before << ',' << r.stored_energy_after
             << ',' << r.mass_before << ',' << r.projected_mass << ',' << r.mass_after << ','
-            << r.remeshing_energy << ',' << r.points_pulled_inside << ',' << r.solver_iterations << ','
-            << r.contact_vertices_moved << ',' << r.largest_contact_move << ',' << r.reequilibration.steps
-            << ',' << r.reequilibration.plastic_work << ',' << r.reequilibration.damping_work << ','
-            << r.reequilibration.increment << ',' << r.reequilibration.energy_residual << ',' << r.wall_time
-            << '\n';
+            << r.remeshing_energy << ',' << r.returned_energy << ',' << r.points_returned << ','
+            << r.points_pulled_inside << ',' << r.contact_vertices_moved << ',' << r.largest_contact_move
+            << ',' << r.reequilibration.steps << ',' << r.reequilibration.plastic_work << ','
+            << r.reequilibration.damping_work << ',' << r.reequilibration.increment << ','
+            << r.reequilibration.energy_residual << ',' << r.wall_time << '\n';
     });
   }
 
@@ -50,7 +51,8 @@ namespace penetrator::blow_sequence
          << r.min_scaled_jacobian_after << ", max aspect ratio " << r.max_aspect_ratio_before << " -> "
          << r.max_aspect_ratio_after << "; mass change before correction "
          << 100.0 * (r.projected_mass / r.mass_before - 1.0) << " %, stored energy " << r.stored_energy_before
-         << " -> " << r.stored_energy_after << " J; " << r.contact_vertices_moved
+         << " -> " << r.stored_energy_after << " J (" << r.returned_energy << " J released at "
+         << r.points_returned << " points returned onto the yield surface); " << r.contact_vertices_moved
          << " boundary vertices put back on the penetrator (up to " << r.largest_contact_move * 1e3
          << " mm); re-equilibrated in " << r.reequilibration.steps << " steps (depth " << std::showpos
          << r.reequilibration.increment * 1e3 << std::noshowpos << " mm, axial force " << r.axial_force_before

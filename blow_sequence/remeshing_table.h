@@ -13,8 +13,11 @@ namespace penetrator::blow_sequence
    * whether the new mesh was accepted (1) or rejected as worse (0), cells
    * and quality before and after, the penetrator's axial contact force at
    * rest before and after, the stored elastic energy before and right after
-   * the transfer, the mass before, projected and after, the energy the
-   * transfer added, how many boundary vertices were put back on the
+   * the transfer, the mass before, transferred and after, the energy the
+   * transfer added (remeshing_energy_J, which includes the returned
+   * energy), the elastic energy released by returning transferred stresses
+   * onto the yield surface and at how many points, the points pulled inside
+   * the old mesh, how many boundary vertices were put back on the
    * penetrator and the largest move, what the re-equilibration took
    * (steps, plastic and damping work, depth change, audit residual) and the
    * wall time.

@@ -16,11 +16,13 @@ namespace penetrator::blow_sequence
 
     const std::string run_state_file_name = "run_state.bin";
     const std::string run_state_kind = "penetrator run state";
-    constexpr std::uint32_t run_state_version = 1;
+    // 2: RemeshRecord's returned energy and points in place of the
+    // projections' CG iterations (the bounded transfer).
+    constexpr std::uint32_t run_state_version = 2;
 
     // The records are saved field by field (visit_fields): a field added to them must be visited too.
     static_assert(
-        sizeof(BlowPhases) == 48 && sizeof(BlowRecord) == 224 && sizeof(RemeshRecord) == 376,
+        sizeof(BlowPhases) == 48 && sizeof(BlowRecord) == 224 && sizeof(RemeshRecord) == 392,
         "BlowRecord, BlowPhases or RemeshRecord changed: update visit_fields() in run_checkpoint.cc");
 
     /// Calls @p visit with every field of @p record, in a fixed order (Record may be const).
@@ -64,15 +66,14 @@ namespace penetrator::blow_sequence
     {
       visit(r.blow);
       visit(r.accepted);
-      for (auto *value : {&r.solver_iterations, &r.contact_vertices_moved})
-        visit(*value);
-      for (auto *value : {&r.cells_before, &r.cells_after, &r.points_pulled_inside})
+      visit(r.contact_vertices_moved);
+      for (auto *value : {&r.cells_before, &r.cells_after, &r.points_returned, &r.points_pulled_inside})
         visit(*value);
       for (auto *value :
            {&r.min_scaled_jacobian_before, &r.min_scaled_jacobian_after, &r.max_aspect_ratio_before,
             &r.max_aspect_ratio_after, &r.axial_force_before, &r.axial_force_after, &r.stored_energy_before,
             &r.stored_energy_after, &r.mass_before, &r.projected_mass, &r.mass_after, &r.remeshing_energy,
-            &r.largest_contact_move, &r.wall_time})
+            &r.returned_energy, &r.largest_contact_move, &r.wall_time})
         visit(*value);
       visit_fields(r.reequilibration, visit);
     }

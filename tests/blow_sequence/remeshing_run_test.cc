@@ -67,14 +67,15 @@ namespace
         << result.standard_output;
 
     const Table remeshes = read_table(scratch / "remeshed" / "remeshing.csv");
-    EXPECT_EQ(remeshes.header,
-              "blow,accepted,cells_before,cells_after,min_scaled_jacobian_before,min_scaled_jacobian_after,"
-              "max_aspect_ratio_before,max_aspect_ratio_after,axial_force_before_N,axial_force_after_N,"
-              "stored_energy_before_J,stored_energy_after_J,mass_before_kg,projected_mass_kg,mass_after_kg,"
-              "remeshing_energy_J,points_pulled_inside,solver_iterations,contact_vertices_moved,"
-              "largest_contact_move_m,reequilibration_steps,"
-              "reequilibration_plastic_work_J,reequilibration_damping_work_J,reequilibration_depth_change_m,"
-              "reequilibration_energy_residual_J,wall_time_s");
+    EXPECT_EQ(
+        remeshes.header,
+        "blow,accepted,cells_before,cells_after,min_scaled_jacobian_before,min_scaled_jacobian_after,"
+        "max_aspect_ratio_before,max_aspect_ratio_after,axial_force_before_N,axial_force_after_N,"
+        "stored_energy_before_J,stored_energy_after_J,mass_before_kg,projected_mass_kg,mass_after_kg,"
+        "remeshing_energy_J,returned_energy_J,points_returned,points_pulled_inside,contact_vertices_moved,"
+        "largest_contact_move_m,reequilibration_steps,"
+        "reequilibration_plastic_work_J,reequilibration_damping_work_J,reequilibration_depth_change_m,"
+        "reequilibration_energy_residual_J,wall_time_s");
     const Table blows = read_table(scratch / "remeshed" / "depth_vs_impact.csv");
     ASSERT_EQ(blows.rows.size(), 6u);
     // Not after the last blow, whatever its quality.
@@ -96,7 +97,7 @@ namespace
         EXPECT_LT(std::abs(row.at("stored_energy_after_J") - row.at("stored_energy_before_J")),
                   2e-3 * impact_energy);
         EXPECT_NE(row.at("remeshing_energy_J"), 0.0);
-        EXPECT_GT(row.at("solver_iterations"), 0.0);
+        EXPECT_GE(row.at("points_returned"), 0.0);
         EXPECT_GT(row.at("reequilibration_steps"), 0.0);
         EXPECT_LT(std::abs(row.at("reequilibration_depth_change_m")),
                   0.02 * blows.rows[blow].at("increment_m"))

@@ -43,6 +43,10 @@ add_gtest(far_field_springs_test SOURCES far_field_springs_test.cc DEPENDS solve
 add_gtest(local_damping_test SOURCES local_damping_test.cc DEPENDS solver solver_test_main LABELS unit)
 add_gtest(state_transfer_projection_test SOURCES state_transfer_projection_test.cc DEPENDS solver solver_test_main
   LABELS unit MPI_RANKS 2 TIMEOUT 120)
+add_gtest(state_transfer_bounds_test SOURCES state_transfer_bounds_test.cc DEPENDS solver solver_test_main
+  LABELS unit MPI_RANKS 2 TIMEOUT 120)
+add_gtest(state_transfer_rank_parity_test SOURCES state_transfer_rank_parity_test.cc DEPENDS solver
+  solver_test_main LABELS unit MPI_RANKS 2 TIMEOUT 120)
 
 # The blow in 3D against the axisymmetric model, at solver level: the first
 # milliseconds in CI, blow 1 to rest as a study (ctest -L study).
