@@ -286,11 +286,17 @@ namespace penetrator::blow_sequence
         << " mm, closed-form " << reference * 1e3 << " mm (ratio " << last.depth / reference << ")";
     if (remeshing.enabled)
       {
-        const auto accepted = std::count_if(remeshes.begin(), remeshes.end(),
-                                            [](const RemeshRecord &remesh) { return remesh.accepted; });
-        log << ", " << accepted << " remesh(es)";
-        if (static_cast<std::size_t>(accepted) < remeshes.size())
-          log << " and " << remeshes.size() - accepted << " rejected as worse";
+        const auto count = [&](const RemeshOutcome outcome) {
+          return std::count_if(remeshes.begin(), remeshes.end(),
+                               [&](const RemeshRecord &remesh) { return remesh.outcome == outcome; });
+        };
+        log << ", " << count(RemeshOutcome::accepted) << " remesh(es)";
+        if (const auto worse = count(RemeshOutcome::worse_mesh); worse > 0)
+          log << " and " << worse << " rejected as worse";
+        for (const RemeshOutcome failed : {RemeshOutcome::meshing_failed, RemeshOutcome::transfer_failed,
+                                           RemeshOutcome::reequilibration_failed})
+          if (const auto n = count(failed); n > 0)
+            log << ", " << n << " " << to_string(failed);
         log << " (" << (directory / "remeshing.csv").string() << ")";
       }
     log << "\n"

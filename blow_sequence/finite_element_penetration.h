@@ -3,6 +3,7 @@
 #include "blow_sequence/blow_sequence_parameters.h"
 #include "blow_sequence/run_parameters.h"
 
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -99,6 +100,16 @@ namespace penetrator::blow_sequence
     double time = 0.0;           ///< simulated time since the push began, s
   };
 
+  /** How a remesh ended: the outcome column of remeshing.csv (to_string() in remeshing_table.h). */
+  enum class RemeshOutcome : std::uint8_t
+  {
+    accepted,        ///< the run goes on with the new mesh
+    worse_mesh,      ///< a smaller scaled Jacobian than the current mesh's (Remeshing/Reject a worse mesh)
+    meshing_failed,  ///< the outline, gmsh or the new triangulation failed
+    transfer_failed, ///< the new engine or the state transfer failed (e.g. a point outside the old mesh)
+    reequilibration_failed ///< the contact on the new mesh or its damped re-equilibration failed
+  };
+
   /**
    * What one remesh did (a row of remeshing.csv), SI units: the meshes, what
    * the state transfer changed, and the damped re-equilibration after it.
@@ -107,11 +118,15 @@ namespace penetrator::blow_sequence
   {
     unsigned int blow = 0; ///< the remesh follows this blow
     /**
-     * false: the new mesh was worse than the current one (a smaller scaled
-     * Jacobian) and the run kept the current mesh; the "after" cells and
-     * quality are the rejected mesh's, the rest describes the kept state.
+     * Anything but accepted: the run kept the current mesh and state,
+     * untouched; the "after" cells and quality are the refused mesh's (0
+     * when meshing failed), the energies, masses and forces describe the
+     * kept state, and the transfer's and re-equilibration's columns are 0.
      */
-    bool accepted = true;
+    RemeshOutcome outcome = RemeshOutcome::accepted;
+    /// Why the remesh was refused, one sentence for the run log (empty when accepted; not in remeshing.csv).
+    std::string refusal_reason;
+    bool accepted() const { return outcome == RemeshOutcome::accepted; }
     unsigned long long cells_before = 0, cells_after = 0;
     double min_scaled_jacobian_before = 0.0, min_scaled_jacobian_after = 0.0;
     double max_aspect_ratio_before = 0.0, max_aspect_ratio_after = 0.0;
@@ -193,11 +208,24 @@ namespace penetrator::blow_sequence
      * the tip; the state carried over by solver::transfer_state; the
      * penetrator put on the new mesh as it was; then a damped
      * re-equilibration to rest. The run's time, energies and ParaView series
-     * go on. With Remeshing/Reject a worse mesh, a new mesh whose smallest
-     * scaled Jacobian is below the current mesh's is rejected: the run goes
-     * on with the current mesh and state, untouched (RemeshRecord::accepted
-     * false, the rejected mesh's cells and quality in the "after" fields).
-     * Throws std::runtime_error if gmsh cannot mesh the outline.
+     * go on.
+     *
+     * A remesh never ends a run: the new mesh, engine and contact are built
+     * aside and take the place of the current ones only when all went well.
+     * The run goes on with the current mesh, engine, contact and state,
+     * untouched, when the new mesh is worse (with Remeshing/Reject a worse
+     * mesh: a smaller smallest scaled Jacobian), or when meshing, the
+     * transfer or the re-equilibration fails on any rank (every rank
+     * agrees, base::first_failed_rank); RemeshRecord::outcome says which,
+     * RemeshRecord::refusal_reason why.
+     *
+     * Fault injection, for tests only (tests/blow_sequence/
+     * remeshing_failure_run_test.cc): the environment variable
+     * PENETRATOR_FAIL_REMESH=meshing or =transfer makes every remesh fail at
+     * that stage, =meshing:B or =transfer:B only the remesh after blow B;
+     * "meshing" fails as if gmsh threw on rank 0, "transfer" as if the
+     * transfer threw on the last rank only, after it started the new engine.
+     * Another value throws std::invalid_argument naming the variable.
      */
     RemeshRecord remesh(unsigned int blow);
 

@@ -8,11 +8,30 @@
 
 namespace penetrator::blow_sequence
 {
+  const char *to_string(const RemeshOutcome outcome)
+  {
+    switch (outcome)
+      {
+      case RemeshOutcome::accepted:
+        return "accepted";
+      case RemeshOutcome::worse_mesh:
+        return "worse_mesh";
+      case RemeshOutcome::meshing_failed:
+        return "meshing_failed";
+      case RemeshOutcome::transfer_failed:
+        return "transfer_failed";
+      case RemeshOutcome::reequilibration_failed:
+        return "reequilibration_failed";
+      }
+    return "unknown";
+  }
+
   void write_remeshing_csv(const std::string &path, const std::vector<RemeshRecord> &records)
   {
     base::write_file_atomically(path, [&](std::ostream &out) {
       out.precision(12);
-      out << "blow,accepted,cells_before,cells_after,min_scaled_jacobian_before,min_scaled_jacobian_after,"
+      out << "blow,accepted,outcome,cells_before,cells_after,min_scaled_jacobian_before,min_scaled_jacobian_"
+             "after,"
              "max_aspect_ratio_before,max_aspect_ratio_after,axial_force_before_N,axial_force_after_N,"
              "stored_energy_before_J,stored_energy_after_J,mass_before_kg,projected_mass_kg,mass_after_kg,"
              "remeshing_energy_J,returned_energy_J,points_returned,points_pulled_inside,contact_vertices_"
@@ -21,28 +40,28 @@ namespace penetrator::blow_sequence
              "reequilibration_plastic_work_J,reequilibration_damping_work_J,reequilibration_depth_change_m,"
              "reequilibration_energy_residual_J,wall_time_s\n";
       for (const RemeshRecord &r : records)
-        out << r.blow << ',' << (r.accepted ? 1 : 0) << ',' << r.cells_before << ',' << r.cells_after << ','
-            << r.min_scaled_jacobian_before << ',' << r.min_scaled_jacobian_after << ','
-            << r.max_aspect_ratio_before << ',' << r.max_aspect_ratio_after << ',' << r.axial_force_before
-            << ',' << r.axial_force_after << ',' << r.stored_energy_before << ',' << r.stored_energy_after
-            << ',' << r.mass_before << ',' << r.projected_mass << ',' << r.mass_after << ','
-            << r.remeshing_energy << ',' << r.returned_energy << ',' << r.points_returned << ','
-            << r.points_pulled_inside << ',' << r.contact_vertices_moved << ',' << r.largest_contact_move
-            << ',' << r.reequilibration.steps << ',' << r.reequilibration.plastic_work << ','
-            << r.reequilibration.damping_work << ',' << r.reequilibration.increment << ','
-            << r.reequilibration.energy_residual << ',' << r.wall_time << '\n';
+        out << r.blow << ',' << (r.accepted() ? 1 : 0) << ',' << to_string(r.outcome) << ',' << r.cells_before
+            << ',' << r.cells_after << ',' << r.min_scaled_jacobian_before << ','
+            << r.min_scaled_jacobian_after << ',' << r.max_aspect_ratio_before << ','
+            << r.max_aspect_ratio_after << ',' << r.axial_force_before << ',' << r.axial_force_after << ','
+            << r.stored_energy_before << ',' << r.stored_energy_after << ',' << r.mass_before << ','
+            << r.projected_mass << ',' << r.mass_after << ',' << r.remeshing_energy << ','
+            << r.returned_energy << ',' << r.points_returned << ',' << r.points_pulled_inside << ','
+            << r.contact_vertices_moved << ',' << r.largest_contact_move << ',' << r.reequilibration.steps
+            << ',' << r.reequilibration.plastic_work << ',' << r.reequilibration.damping_work << ','
+            << r.reequilibration.increment << ',' << r.reequilibration.energy_residual << ',' << r.wall_time
+            << '\n';
     });
   }
 
   void report_remesh(std::ostream &log, const RemeshRecord &r)
   {
     std::ostringstream line;
-    if (!r.accepted)
+    if (!r.accepted())
       {
-        line << std::setprecision(3) << "  remesh after blow " << r.blow << " rejected: the new mesh ("
-             << r.cells_after << " cells) has a smallest scaled Jacobian of " << r.min_scaled_jacobian_after
-             << ", below the current mesh's " << r.min_scaled_jacobian_before << "; the run goes on with the "
-             << "current mesh (" << r.cells_before << " cells)";
+        line << "  remesh after blow " << r.blow << " rejected (" << to_string(r.outcome)
+             << "): " << r.refusal_reason << "; the run goes on with the current mesh (" << r.cells_before
+             << " cells) and state";
         log << line.str() << std::endl;
         return;
       }

@@ -17,12 +17,13 @@ namespace penetrator::blow_sequence
     const std::string run_state_file_name = "run_state.bin";
     const std::string run_state_kind = "penetrator run state";
     // 2: RemeshRecord's returned energy and points in place of the
-    // projections' CG iterations (the bounded transfer).
-    constexpr std::uint32_t run_state_version = 2;
+    // projections' CG iterations (the bounded transfer); 3: its outcome in
+    // place of accepted (a refused remesh says why).
+    constexpr std::uint32_t run_state_version = 3;
 
     // The records are saved field by field (visit_fields): a field added to them must be visited too.
     static_assert(
-        sizeof(BlowPhases) == 48 && sizeof(BlowRecord) == 224 && sizeof(RemeshRecord) == 392,
+        sizeof(BlowPhases) == 48 && sizeof(BlowRecord) == 224 && sizeof(RemeshRecord) == 424,
         "BlowRecord, BlowPhases or RemeshRecord changed: update visit_fields() in run_checkpoint.cc");
 
     /// Calls @p visit with every field of @p record, in a fixed order (Record may be const).
@@ -65,7 +66,16 @@ namespace penetrator::blow_sequence
                                                                                              Visit &&visit)
     {
       visit(r.blow);
-      visit(r.accepted);
+      // The enumerator as its number (refusal_reason is in the saved log only).
+      auto outcome = static_cast<std::uint8_t>(r.outcome);
+      visit(outcome);
+      if constexpr (!std::is_const_v<Record>)
+        {
+          if (outcome > static_cast<std::uint8_t>(RemeshOutcome::reequilibration_failed))
+            throw std::invalid_argument("a remesh record names an unknown outcome " +
+                                        std::to_string(outcome));
+          r.outcome = static_cast<RemeshOutcome>(outcome);
+        }
       visit(r.contact_vertices_moved);
       for (auto *value : {&r.cells_before, &r.cells_after, &r.points_returned, &r.points_pulled_inside})
         visit(*value);

@@ -15,5 +15,9 @@ add_gtest(remeshing_run_test SOURCES remeshing_run_test.cc DEPENDS GTest::gtest_
   LABELS integration TIMEOUT 900)
 use_penetrator_executable(remeshing_run_test)
 
+add_gtest(remeshing_failure_run_test SOURCES remeshing_failure_run_test.cc DEPENDS GTest::gtest_main
+  LABELS integration TIMEOUT 300)
+use_penetrator_executable(remeshing_failure_run_test)
+
 add_gtest(resume_run_test SOURCES resume_run_test.cc DEPENDS GTest::gtest_main LABELS integration TIMEOUT 900)
 use_penetrator_executable(resume_run_test)

@@ -69,7 +69,7 @@ namespace
     const Table remeshes = read_table(scratch / "remeshed" / "remeshing.csv");
     EXPECT_EQ(
         remeshes.header,
-        "blow,accepted,cells_before,cells_after,min_scaled_jacobian_before,min_scaled_jacobian_after,"
+        "blow,accepted,outcome,cells_before,cells_after,min_scaled_jacobian_before,min_scaled_jacobian_after,"
         "max_aspect_ratio_before,max_aspect_ratio_after,axial_force_before_N,axial_force_after_N,"
         "stored_energy_before_J,stored_energy_after_J,mass_before_kg,projected_mass_kg,mass_after_kg,"
         "remeshing_energy_J,returned_energy_J,points_returned,points_pulled_inside,contact_vertices_moved,"
@@ -168,6 +168,9 @@ namespace
         const bool better = row.at("min_scaled_jacobian_after") >= row.at("min_scaled_jacobian_before");
         EXPECT_EQ(row.at("accepted"), better ? 1.0 : 0.0) << "blow " << row.at("blow");
       }
+    for (std::size_t i = 0; i < remeshes.rows.size(); ++i)
+      EXPECT_EQ(remeshes.text[i].at("outcome"),
+                remeshes.rows[i].at("accepted") == 1.0 ? "accepted" : "worse_mesh");
     const auto &rejected = remeshes.rows[2];
     ASSERT_EQ(rejected.at("blow"), 3.0);
     EXPECT_EQ(rejected.at("accepted"), 0.0);

@@ -7,8 +7,10 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <limits>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -31,11 +33,12 @@ namespace penetrator::testing
     std::ofstream(path) << content;
   }
 
-  /** A CSV file as its header and its rows of numbers. */
+  /** A CSV file as its header and its rows: numbers (NaN for a text field) and the fields as written. */
   struct Table
   {
     std::string header;
     std::vector<std::map<std::string, double>> rows;
+    std::vector<std::map<std::string, std::string>> text;
   };
 
   inline Table read_table(const fs::path &path)
@@ -56,12 +59,22 @@ namespace penetrator::testing
         std::istringstream fields(line);
         std::string field;
         std::map<std::string, double> row;
+        std::map<std::string, std::string> text;
         for (const std::string &column : columns)
           {
             std::getline(fields, field, ',');
-            row[column] = std::stod(field);
+            text[column] = field;
+            try
+              {
+                row[column] = std::stod(field);
+              }
+            catch (const std::invalid_argument &)
+              {
+                row[column] = std::numeric_limits<double>::quiet_NaN();
+              }
           }
         table.rows.push_back(row);
+        table.text.push_back(text);
       }
     return table;
   }
