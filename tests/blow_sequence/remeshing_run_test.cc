@@ -9,24 +9,30 @@
 //   projection alone changes it by less than 1e-4 (measured 9.0e-6 and
 //   3.6e-5: the new boundary cuts the old one's corners by a fraction of a
 //   cell).
-// - The transfer changes the stored elastic energy by less than 2e-3 W
-//   (measured 1.1e-3 and 0.9e-3 J: the projection smooths the stress peaks
-//   at the nose), and the energy it adds is booked (remeshing_energy_J).
+// - The transfer changes the stored elastic energy by less than 3e-3 W
+//   (measured 1.8e-3 and 2.0e-3 J with the bounded, first-order transfer;
+//   the consistent L2 projection smoothed the stress peaks at the nose less,
+//   1.1e-3 and 0.9e-3 J, and had a 2e-3 W limit), and the energy it adds is
+//   booked (remeshing_energy_J).
 // - The curve goes on smoothly: the damped re-equilibration moves the
 //   penetrator by less than 2 % of the blow's increment (measured 0.02 % and
 //   0.2 %), each blow still goes deeper, and the audit of every blow closes
 //   as without remeshing (3e-3 W; measured at most 2.9e-3 W).
-// Remeshed after every blow (4 remeshes), the audit stays closed: each
-// remesh puts the new boundary back on the penetrator where the old soil
-// touched it (geometry::snap_contact_boundary_to_penetrator). Without that,
-// nodes left on the chords of the concave nose, 0.11 to 0.16 mm off it,
-// rattled against the next blow's nose: blow 5 had a residual of -1.0e-2 W
-// and a peak force of 1047 N, and a node started inside the penetrator on
-// the new mesh loaded its spring without work (re-equilibration after blow
-// 1: -1.07e-3 J). All four remeshes are taken (Reject a worse mesh =
-// false): with the rejection the one after blow 3 is refused, and blow 4 on
-// the kept mesh shows the rattling again without any vertex off the nose
-// (-0.56 % of W, README, Remeshing: still open).
+// Remeshed after every blow (4 remeshes, worse meshes rejected), the audit
+// stays closed: each remesh puts the new boundary back on the penetrator
+// where the old soil touched it (geometry::snap_contact_boundary_to_penetrator).
+// Without that, nodes left on the chords of the concave nose, 0.11 to 0.16
+// mm off it, rattled against the next blow's nose: blow 5 had a residual of
+// -1.0e-2 W and a peak force of 1047 N, and a node started inside the
+// penetrator on the new mesh loaded its spring without work
+// (re-equilibration after blow 1: -1.07e-3 J). Before the bounded transfer
+// this test took every new mesh (Reject a worse mesh = false), because with
+// the rejection blow 4 on the kept mesh rattled (-0.56 % of W); now that
+// blow closes to -0.02 % of W, while taking every new mesh gives, after
+// blow 4, a gmsh mesh with a smallest scaled Jacobian of 0.18 (0.46 before
+// it) on which blow 5 rattles: -5.9 % of W, 2293 N (README, Remeshing:
+// still open). So the test runs the default, rejecting the mesh after
+// blow 3 (0.519 against 0.529) and keeping its oracles.
 // - Without remeshing there is no remeshing.csv.
 
 #include "tests/support/penetrator_run_support.h"
@@ -95,7 +101,7 @@ namespace
         EXPECT_NEAR(row.at("mass_after_kg") / row.at("mass_before_kg"), 1.0, 1e-12);
         EXPECT_NEAR(row.at("projected_mass_kg") / row.at("mass_before_kg"), 1.0, 1e-4);
         EXPECT_LT(std::abs(row.at("stored_energy_after_J") - row.at("stored_energy_before_J")),
-                  2e-3 * impact_energy);
+                  3e-3 * impact_energy);
         EXPECT_NE(row.at("remeshing_energy_J"), 0.0);
         EXPECT_GE(row.at("points_returned"), 0.0);
         EXPECT_GT(row.at("reequilibration_steps"), 0.0);
@@ -114,8 +120,7 @@ namespace
   TEST_F(RemeshingRun, RemeshedAfterEveryBlowTheAuditStaysClosed)
   {
     const RunResult result =
-        run_coarse("subsection Remeshing\nset Enable remeshing = true\nset Every number of blows = 1\n"
-                   "set Reject a worse mesh = false\nend",
+        run_coarse("subsection Remeshing\nset Enable remeshing = true\nset Every number of blows = 1\nend",
                    "every_blow");
     ASSERT_EQ(result.exit_status, 0) << result.standard_error;
     const Table remeshes = read_table(scratch / "every_blow" / "remeshing.csv");
@@ -124,12 +129,14 @@ namespace
     ASSERT_EQ(remeshes.rows.size(), 4u);
     const double impact_energy = 1.0;    // J, Impacts/Impact energy of the coarse case
     const double size_near_axis = 0.004; // m, Mesh/Size near the axis of the coarse case
+    for (std::size_t i = 0; i < remeshes.rows.size(); ++i)
+      EXPECT_EQ(remeshes.text[i].at("outcome"), i == 2 ? "worse_mesh" : "accepted") << "row " << i;
     for (const auto &row : remeshes.rows)
       {
-        // Measured 2, 4, 5 and 3 vertices, moved by up to 0.27 mm.
+        // Measured 2, 4, 5 (the rejected mesh's) and 4 vertices, moved by up to 0.27 mm.
         EXPECT_GT(row.at("contact_vertices_moved"), 0.0) << "blow " << row.at("blow");
         EXPECT_LE(row.at("largest_contact_move_m"), 0.1 * size_near_axis) << "blow " << row.at("blow");
-        // The contact on the new mesh starts unloaded: measured at most 2.9e-4 J.
+        // The contact on the new mesh starts unloaded: measured at most 2.3e-4 J.
         EXPECT_LE(std::abs(row.at("reequilibration_energy_residual_J")), 5e-4 * impact_energy)
             << "blow " << row.at("blow");
       }
@@ -137,9 +144,9 @@ namespace
       {
         const auto &row = blows.rows[blow];
         EXPECT_GT(row.at("increment_m"), 0.0) << "blow " << blow;
-        // As on the fixed mesh (README: 2-3e-3 W with re-landings); measured at most 2.3e-3 W.
+        // As on the fixed mesh (README: 2-3e-3 W with re-landings); measured at most 1.5e-3 W.
         EXPECT_LE(std::abs(row.at("energy_residual_J")), 3e-3 * impact_energy) << "blow " << blow;
-        // The fixed mesh's peaks reach 681 N, the remeshed blows' 757 N.
+        // The fixed mesh's peaks reach 681 N, the remeshed blows' 770 N.
         EXPECT_LT(row.at("peak_force_N"), 900.0) << "blow " << blow;
       }
   }
