@@ -206,8 +206,8 @@ namespace penetrator::blow_sequence
           log << line.str() << std::endl;
         }
     };
-    const auto remesh_after = [&](const unsigned int blow) {
-      remeshes.push_back(model->remesh(blow));
+    const auto remesh_after = [&](const unsigned int blow, const bool take_a_worse_mesh) {
+      remeshes.push_back(model->remesh(blow, take_a_worse_mesh));
       report_remesh(log, remeshes.back());
       if (is_root)
         write_remeshing_csv((directory / "remeshing.csv").string(), remeshes);
@@ -217,7 +217,7 @@ namespace penetrator::blow_sequence
       const double stable_step_fraction = model->stable_time_step() / model->fresh_mesh_stable_time_step();
       if (blow < n_blows && remeshing.due_after(blow, records.back().min_scaled_jacobian,
                                                 records.back().max_aspect_ratio, stable_step_fraction))
-        remesh_after(blow);
+        remesh_after(blow, false);
     };
     // A blow the mesh could not follow (UnsoundMeshError) starts again from
     // the state after the previous blow, remeshed: the checkpoint written
@@ -236,7 +236,7 @@ namespace penetrator::blow_sequence
             throw std::runtime_error(std::string(error.what()) +
                                      ": the fixed mesh cannot follow the penetration further; set "
                                      "Remeshing/Enable remeshing = true to go on");
-          if (!remeshes.empty() && remeshes.back().blow == blow - 1 && remeshes.back().accepted)
+          if (!remeshes.empty() && remeshes.back().blow == blow - 1 && remeshes.back().accepted())
             throw std::runtime_error(std::string(error.what()) +
                                      ": the mesh made after the previous blow cannot follow this one either; "
                                      "refine Mesh near the penetrator or shorten the blow (Impacts)");
@@ -246,10 +246,13 @@ namespace penetrator::blow_sequence
       model = std::make_unique<FiniteElementPenetration>(parameters, communicator,
                                                          base::checkpoint_path(directory, checkpoint_number));
       frame = frames_before;
-      remesh_after(blow - 1);
-      if (!remeshes.back().accepted)
+      // Any new mesh is better than one that cannot follow the blow.
+      remesh_after(blow - 1, true);
+      if (!remeshes.back().accepted())
         throw std::runtime_error("blow " + std::to_string(blow) +
-                                 ": the mesh cannot follow this blow and the remesh before it was refused");
+                                 ": the mesh cannot follow this blow and the remesh "
+                                 "before it failed: " +
+                                 remeshes.back().refusal_reason);
       return model->strike(blow, sub_blow_frame);
     };
 
@@ -321,11 +324,17 @@ namespace penetrator::blow_sequence
         << " mm, closed-form " << reference * 1e3 << " mm (ratio " << last.depth / reference << ")";
     if (remeshing.enabled)
       {
-        const auto accepted = std::count_if(remeshes.begin(), remeshes.end(),
-                                            [](const RemeshRecord &remesh) { return remesh.accepted; });
-        log << ", " << accepted << " remesh(es)";
-        if (static_cast<std::size_t>(accepted) < remeshes.size())
-          log << " and " << remeshes.size() - accepted << " rejected as worse";
+        const auto count = [&](const RemeshOutcome outcome) {
+          return std::count_if(remeshes.begin(), remeshes.end(),
+                               [&](const RemeshRecord &remesh) { return remesh.outcome == outcome; });
+        };
+        log << ", " << count(RemeshOutcome::accepted) << " remesh(es)";
+        if (const auto worse = count(RemeshOutcome::worse_mesh); worse > 0)
+          log << " and " << worse << " rejected as worse";
+        for (const RemeshOutcome failed : {RemeshOutcome::meshing_failed, RemeshOutcome::transfer_failed,
+                                           RemeshOutcome::reequilibration_failed})
+          if (const auto n = count(failed); n > 0)
+            log << ", " << n << " " << to_string(failed);
         log << " (" << (directory / "remeshing.csv").string() << ")";
       }
     log << "\n"

@@ -3,6 +3,7 @@
 #include "blow_sequence/blow_sequence_parameters.h"
 #include "blow_sequence/run_parameters.h"
 
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -48,7 +49,8 @@ namespace penetrator::blow_sequence
     double impact_energy = 0.0; ///< kinetic energy the blow gave the penetrator, J
     double plastic_work = 0.0;
     double friction_work = 0.0;
-    /// Energy the kinematic contact's corrections took out (perfectly plastic node impacts), J; 0 for the penalty.
+    /// Energy the kinematic contact's corrections took out (perfectly plastic node impacts), J; 0 for the
+    /// penalty.
     double contact_correction_work = 0.0;
     double absorbed = 0.0;              ///< by the absorbing far boundaries
     double elastic_energy_change = 0.0; ///< soil stresses, far-field springs and contact springs
@@ -102,6 +104,16 @@ namespace penetrator::blow_sequence
     double time = 0.0;           ///< simulated time since the push began, s
   };
 
+  /** How a remesh ended: the outcome column of remeshing.csv (to_string() in remeshing_table.h). */
+  enum class RemeshOutcome : std::uint8_t
+  {
+    accepted,        ///< the run goes on with the new mesh
+    worse_mesh,      ///< a smaller scaled Jacobian than the current mesh's (Remeshing/Reject a worse mesh)
+    meshing_failed,  ///< the outline, gmsh or the new triangulation failed
+    transfer_failed, ///< the new engine or the state transfer failed (e.g. a point outside the old mesh)
+    reequilibration_failed ///< the contact on the new mesh or its damped re-equilibration failed
+  };
+
   /**
    * What one remesh did (a row of remeshing.csv), SI units: the meshes, what
    * the state transfer changed, and the damped re-equilibration after it.
@@ -110,11 +122,15 @@ namespace penetrator::blow_sequence
   {
     unsigned int blow = 0; ///< the remesh follows this blow
     /**
-     * false: the new mesh was worse than the current one (a smaller scaled
-     * Jacobian) and the run kept the current mesh; the "after" cells and
-     * quality are the rejected mesh's, the rest describes the kept state.
+     * Anything but accepted: the run kept the current mesh and state,
+     * untouched; the "after" cells and quality are the refused mesh's (0
+     * when meshing failed), the energies, masses and forces describe the
+     * kept state, and the transfer's and re-equilibration's columns are 0.
      */
-    bool accepted = true;
+    RemeshOutcome outcome = RemeshOutcome::accepted;
+    /// Why the remesh was refused, one sentence for the run log (empty when accepted; not in remeshing.csv).
+    std::string refusal_reason;
+    bool accepted() const { return outcome == RemeshOutcome::accepted; }
     unsigned long long cells_before = 0, cells_after = 0;
     double min_scaled_jacobian_before = 0.0, min_scaled_jacobian_after = 0.0;
     double max_aspect_ratio_before = 0.0, max_aspect_ratio_after = 0.0;
@@ -123,11 +139,15 @@ namespace penetrator::blow_sequence
     double stored_energy_before = 0.0; ///< elastic energy of the soil on the old mesh, J
     double stored_energy_after = 0.0;  ///< the same right after the transfer, J
     double mass_before = 0.0;          ///< soil mass, kg
-    double projected_mass = 0.0;       ///< of the projected density on the new mesh before its correction, kg
-    double mass_after = 0.0;           ///< soil mass on the new mesh, kg
-    double remeshing_energy = 0.0;     ///< kinetic plus stored energy the transfer added, J
+    double projected_mass = 0.0; ///< of the transferred density on the new mesh before its correction, kg
+    double mass_after = 0.0;     ///< soil mass on the new mesh, kg
+    /// Kinetic plus stored energy the transfer added, J; the returned energy (released) is part of it.
+    double remeshing_energy = 0.0;
+    /// Elastic energy released by returning transferred stresses onto the yield surface, J
+    /// (StateTransferReport).
+    double returned_energy = 0.0;
+    unsigned long long points_returned = 0; ///< new points whose stress was returned (StateTransferReport)
     unsigned long long points_pulled_inside = 0; ///< new points outside the old mesh (StateTransferReport)
-    unsigned int solver_iterations = 0;          ///< largest CG iteration count of the projections
     /// New boundary vertices put back on the penetrator where the old soil touched it
     /// (geometry::ContactBoundarySnap).
     unsigned int contact_vertices_moved = 0;
@@ -212,13 +232,27 @@ namespace penetrator::blow_sequence
      * the tip; the state carried over by solver::transfer_state; the
      * penetrator put on the new mesh as it was; then a damped
      * re-equilibration to rest. The run's time, energies and ParaView series
-     * go on. With Remeshing/Reject a worse mesh, a new mesh whose smallest
-     * scaled Jacobian is below the current mesh's is rejected: the run goes
-     * on with the current mesh and state, untouched (RemeshRecord::accepted
-     * false, the rejected mesh's cells and quality in the "after" fields).
-     * Throws std::runtime_error if gmsh cannot mesh the outline.
+     * go on.
+     *
+     * A remesh never ends a run: the new mesh, engine and contact are built
+     * aside and take the place of the current ones only when all went well.
+     * The run goes on with the current mesh, engine, contact and state,
+     * untouched, when the new mesh is worse (with Remeshing/Reject a worse
+     * mesh: a smaller smallest scaled Jacobian; not with @p take_a_worse_mesh,
+     * for a current mesh that cannot follow the next blow), or when meshing, the
+     * transfer or the re-equilibration fails on any rank (every rank
+     * agrees, base::first_failed_rank); RemeshRecord::outcome says which,
+     * RemeshRecord::refusal_reason why.
+     *
+     * Fault injection, for tests only (tests/blow_sequence/
+     * remeshing_failure_run_test.cc): the environment variable
+     * PENETRATOR_FAIL_REMESH=meshing or =transfer makes every remesh fail at
+     * that stage, =meshing:B or =transfer:B only the remesh after blow B;
+     * "meshing" fails as if gmsh threw on rank 0, "transfer" as if the
+     * transfer threw on the last rank only, after it started the new engine.
+     * Another value throws std::invalid_argument naming the variable.
      */
-    RemeshRecord remesh(unsigned int blow);
+    RemeshRecord remesh(unsigned int blow, bool take_a_worse_mesh = false);
 
     /**
      * Writes the model's state into @p checkpoint, a directory being written

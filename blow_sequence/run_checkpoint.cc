@@ -16,11 +16,15 @@ namespace penetrator::blow_sequence
 
     const std::string run_state_file_name = "run_state.bin";
     const std::string run_state_kind = "penetrator run state";
-    constexpr std::uint32_t run_state_version = 2; // 2: BlowRecord::contact_correction_work
+    // 2: RemeshRecord's returned energy and points in place of the
+    // projections' CG iterations (the bounded transfer); 3: its outcome in
+    // place of accepted (a refused remesh says why); 4:
+    // BlowRecord::contact_correction_work (the kinematic contact).
+    constexpr std::uint32_t run_state_version = 4;
 
     // The records are saved field by field (visit_fields): a field added to them must be visited too.
     static_assert(
-        sizeof(BlowPhases) == 48 && sizeof(BlowRecord) == 232 && sizeof(RemeshRecord) == 384,
+        sizeof(BlowPhases) == 48 && sizeof(BlowRecord) == 232 && sizeof(RemeshRecord) == 424,
         "BlowRecord, BlowPhases or RemeshRecord changed: update visit_fields() in run_checkpoint.cc");
 
     /// Calls @p visit with every field of @p record, in a fixed order (Record may be const).
@@ -64,16 +68,24 @@ namespace penetrator::blow_sequence
                                                                                              Visit &&visit)
     {
       visit(r.blow);
-      visit(r.accepted);
-      for (auto *value : {&r.solver_iterations, &r.contact_vertices_moved})
-        visit(*value);
-      for (auto *value : {&r.cells_before, &r.cells_after, &r.points_pulled_inside})
+      // The enumerator as its number (refusal_reason is in the saved log only).
+      auto outcome = static_cast<std::uint8_t>(r.outcome);
+      visit(outcome);
+      if constexpr (!std::is_const_v<Record>)
+        {
+          if (outcome > static_cast<std::uint8_t>(RemeshOutcome::reequilibration_failed))
+            throw std::invalid_argument("a remesh record names an unknown outcome " +
+                                        std::to_string(outcome));
+          r.outcome = static_cast<RemeshOutcome>(outcome);
+        }
+      visit(r.contact_vertices_moved);
+      for (auto *value : {&r.cells_before, &r.cells_after, &r.points_returned, &r.points_pulled_inside})
         visit(*value);
       for (auto *value :
            {&r.min_scaled_jacobian_before, &r.min_scaled_jacobian_after, &r.max_aspect_ratio_before,
             &r.max_aspect_ratio_after, &r.axial_force_before, &r.axial_force_after, &r.stored_energy_before,
             &r.stored_energy_after, &r.mass_before, &r.projected_mass, &r.mass_after, &r.remeshing_energy,
-            &r.largest_contact_move, &r.wall_time})
+            &r.returned_energy, &r.largest_contact_move, &r.wall_time})
         visit(*value);
       visit_fields(r.reequilibration, visit);
     }
