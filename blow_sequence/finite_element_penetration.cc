@@ -125,9 +125,10 @@ namespace penetrator::blow_sequence
     double flight_time = 0.0;
     BlowPhases phases;
     // A cell's shape changes over many steps: the penetrator moves at most
-    // V dt = 3 m/s x 0.7 us = 2 um a step in the reference case, a hundredth
-    // of the smallest cell over 50 steps. An element inverted within a step
-    // is caught by the engine itself.
+    // V dt = 2.2 m/s x 2.8 us = 6 um a step in the reference case (V of 1 J
+    // on 0.42 kg, the step measured at blow 10), 0.3 mm over 50 steps against
+    // its 2 mm cells near the axis. An element inverted within a step is
+    // caught by the engine itself.
     constexpr unsigned int steps_between_quality_checks = 50;
     const double quality_floor = sequence.remeshing.floor_within_blow();
     const auto throw_unsound_mesh = [&](const std::string &cause) {

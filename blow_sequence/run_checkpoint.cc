@@ -24,7 +24,7 @@ namespace penetrator::blow_sequence
 
     // The records are saved field by field (visit_fields): a field added to them must be visited too.
     static_assert(
-        sizeof(BlowPhases) == 48 && sizeof(BlowRecord) == 232 && sizeof(RemeshRecord) == 424,
+        sizeof(BlowPhases) == 48 && sizeof(BlowRecord) == 232 && sizeof(RemeshRecord) == 432,
         "BlowRecord, BlowPhases or RemeshRecord changed: update visit_fields() in run_checkpoint.cc");
 
     /// Calls @p visit with every field of @p record, in a fixed order (Record may be const).

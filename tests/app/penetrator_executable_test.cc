@@ -290,8 +290,8 @@ TEST_F(PenetratorExecutable, PrintedDefaultsAreACompleteDocumentedParameterFile)
       else
         documentation.clear();
     }
-  // The fifteen subsections' 69 entries (update when entries are added).
-  EXPECT_EQ(entries, 69u);
+  // The fifteen subsections' 70 entries (update when entries are added).
+  EXPECT_EQ(entries, 70u);
   for (const char *subsection :
        {"Penetrator", "Soil", "Environment", "Impacts", "Closed-form model", "Output", "Parameter sweep",
         "Soil domain", "Mesh", "Time stepping", "Boundary conditions", "Contact", "Blow sequence",
