@@ -1,7 +1,11 @@
 // The finite-element blow sequence as a user runs it (parameter_files/
-// coarse_five_blows.prm, 5 blows on a coarse mesh):
+// coarse_five_blows.prm, 5 blows on a coarse mesh), on the fixed mesh and
+// with the penetration through the plastic re-landings, the settings these
+// figures were measured with (the shipped defaults, first stop with
+// remeshing, are tested in remeshing_run_test.cc and measured on the
+// reference run, docs/measurements.md, Reference run: 100 blows):
 // - the per-blow energy audit, every term booked where it arises, closes to
-//   3e-3 of the impact energy with the default penetration through the
+//   3e-3 of the impact energy with the penetration through the
 //   plastic re-landings (what remains is the time discretisation, mostly of
 //   the contact's entries and exits at each re-landing: measured up to
 //   2.2e-3 W), and to 1e-3 W when the penetration ends at the first stop
@@ -39,21 +43,28 @@ namespace
       std::string(PENETRATOR_SOURCE_DIR) + "/parameter_files/coarse_five_blows.prm";
   const std::string two_ranks = std::string(MPIEXEC_EXECUTABLE) + " -np 2";
 
+  // The coarse case on its fixed mesh, penetrating through the plastic re-landings.
+  std::string fixed_mesh_coarse()
+  {
+    return read(coarse_file) + "\nsubsection Remeshing\nset Enable remeshing = false\nend\n"
+                               "subsection Blow sequence\nset Penetration phase = plastic re-landings\nend\n";
+  }
+
   class BlowSequenceRun : public penetrator::testing::PenetratorRun
   {
   protected:
-    // The coarse case with entries appended (a later `set` of an entry wins).
+    // The fixed-mesh coarse case with entries appended (a later `set` of an entry wins).
     std::string coarse_with(const std::string &subsection, const std::string &settings) const
     {
-      return read(coarse_file) + "\nsubsection " + subsection + "\n" + settings + "\nend\n";
+      return fixed_mesh_coarse() + "\nsubsection " + subsection + "\n" + settings + "\nend\n";
     }
   };
 
   TEST_F(BlowSequenceRun, OneAndTwoRanksGiveTheSameCurveAndTheAuditCloses)
   {
-    const RunResult serial = run_file(read(coarse_file), "serial");
+    const RunResult serial = run_file(fixed_mesh_coarse(), "serial");
     ASSERT_EQ(serial.exit_status, 0) << serial.standard_error;
-    const RunResult parallel = run_file(read(coarse_file), "parallel", two_ranks);
+    const RunResult parallel = run_file(fixed_mesh_coarse(), "parallel", two_ranks);
     ASSERT_EQ(parallel.exit_status, 0) << parallel.standard_error;
 
     const Table one = read_table(scratch / "serial" / "depth_vs_impact.csv");
@@ -161,7 +172,7 @@ namespace
   // settling's (measured: 34.45 mm against 34.50 mm, +0.16 %), in more steps.
   TEST_F(BlowSequenceRun, DampedSettlingGivesTheDepthOfTheFullDynamics)
   {
-    const RunResult damped = run_file(read(coarse_file), "damped");
+    const RunResult damped = run_file(fixed_mesh_coarse(), "damped");
     ASSERT_EQ(damped.exit_status, 0) << damped.standard_error;
     const RunResult full = run_file(coarse_with("Blow sequence", "set Settling = full dynamics"), "full");
     ASSERT_EQ(full.exit_status, 0) << full.standard_error;

@@ -97,7 +97,8 @@ namespace
         EXPECT_EQ(remeshes.rows[i].at("reequilibration_steps"), 0.0) << "row " << i;
       }
 
-    const RunResult fixed = run_coarse("", "fixed", "");
+    const RunResult fixed =
+        run_coarse("subsection Remeshing\nset Enable remeshing = false\nend", "fixed", "");
     ASSERT_EQ(fixed.exit_status, 0) << fixed.standard_error;
     const Table with_refusals = read_table(scratch / "transfer" / "depth_vs_impact.csv");
     const Table without_remeshing = read_table(scratch / "fixed" / "depth_vs_impact.csv");

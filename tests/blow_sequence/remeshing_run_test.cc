@@ -30,7 +30,7 @@
 // the rejection blow 4 on the kept mesh rattled (-0.56 % of W); now that
 // blow closes to -0.02 % of W, while taking every new mesh gives, after
 // blow 4, a gmsh mesh with a smallest scaled Jacobian of 0.18 (0.46 before
-// it) on which blow 5 rattles: -5.9 % of W, 2293 N (README, Remeshing:
+// it) on which blow 5 rattles: -5.9 % of W, 2293 N (docs/measurements.md, Remeshing:
 // still open). So the test runs the default, rejecting the mesh after
 // blow 3 (0.519 against 0.529) and keeping its oracles.
 // - Without remeshing there is no remeshing.csv.
@@ -52,6 +52,13 @@ namespace
   const std::string coarse_file =
       std::string(PENETRATOR_SOURCE_DIR) + "/parameter_files/coarse_five_blows.prm";
   const std::string two_ranks = std::string(MPIEXEC_EXECUTABLE) + " -np 2";
+  // The settings of the issue-14 measurements: penetration through the
+  // plastic re-landings, no remesh on the stable step, no quality floor
+  // within a blow.
+  const std::string as_measured =
+      "subsection Blow sequence\nset Penetration phase = plastic re-landings\nend\n"
+      "subsection Remeshing\nset Minimum stable step fraction = 0\n"
+      "set Quality floor within a blow = 0\nend\n";
 
   class RemeshingRun : public penetrator::testing::PenetratorRun
   {
@@ -61,11 +68,16 @@ namespace
     {
       return run_file(read(coarse_file) + "\n" + appended + "\n", name, two_ranks);
     }
+    // The same, with the settings of the issue-14 measurements.
+    RunResult run_coarse_as_measured(const std::string &appended, const std::string &name)
+    {
+      return run_coarse(as_measured + appended, name);
+    }
   };
 
   TEST_F(RemeshingRun, RemeshesRestoreTheQualityAndTheBlowsGoOn)
   {
-    const RunResult result = run_coarse(
+    const RunResult result = run_coarse_as_measured(
         "subsection Remeshing\nset Enable remeshing = true\nset Minimum scaled Jacobian = 0.3\nend",
         "remeshed");
     ASSERT_EQ(result.exit_status, 0) << result.standard_error;
@@ -119,9 +131,9 @@ namespace
 
   TEST_F(RemeshingRun, RemeshedAfterEveryBlowTheAuditStaysClosed)
   {
-    const RunResult result =
-        run_coarse("subsection Remeshing\nset Enable remeshing = true\nset Every number of blows = 1\nend",
-                   "every_blow");
+    const RunResult result = run_coarse_as_measured(
+        "subsection Remeshing\nset Enable remeshing = true\nset Every number of blows = 1\nend",
+        "every_blow");
     ASSERT_EQ(result.exit_status, 0) << result.standard_error;
     const Table remeshes = read_table(scratch / "every_blow" / "remeshing.csv");
     const Table blows = read_table(scratch / "every_blow" / "depth_vs_impact.csv");
@@ -144,7 +156,8 @@ namespace
       {
         const auto &row = blows.rows[blow];
         EXPECT_GT(row.at("increment_m"), 0.0) << "blow " << blow;
-        // As on the fixed mesh (README: 2-3e-3 W with re-landings); measured at most 1.5e-3 W.
+        // As on the fixed mesh (docs/measurements.md, Energy audit residuals: 2-3e-3 W with re-landings);
+        // measured at most 1.5e-3 W.
         EXPECT_LE(std::abs(row.at("energy_residual_J")), 3e-3 * impact_energy) << "blow " << blow;
         // The fixed mesh's peaks reach 681 N, the remeshed blows' 770 N.
         EXPECT_LT(row.at("peak_force_N"), 900.0) << "blow " << blow;
@@ -156,11 +169,11 @@ namespace
     // The coarse case on one rank, remeshed after each of 4 blows: the mesh
     // made after blow 3 would have a smallest scaled Jacobian of 0.519
     // against the current 0.524 (measured).
-    const RunResult result =
-        run_file(read(coarse_file) + "\nsubsection Impacts\nset Number of impacts = 4\nend\n"
-                                     "subsection Remeshing\nset Enable remeshing = true\n"
-                                     "set Every number of blows = 1\nend\n",
-                 "rejecting");
+    const RunResult result = run_file(read(coarse_file) + "\n" + as_measured +
+                                          "subsection Impacts\nset Number of impacts = 4\nend\n"
+                                          "subsection Remeshing\nset Enable remeshing = true\n"
+                                          "set Every number of blows = 1\nend\n",
+                                      "rejecting");
     ASSERT_EQ(result.exit_status, 0) << result.standard_error;
     EXPECT_NE(result.standard_output.find("remesh after blow 3 rejected"), std::string::npos)
         << result.standard_output;
@@ -200,5 +213,86 @@ namespace
                                         "old");
     ASSERT_EQ(result.exit_status, 0) << result.standard_error;
     EXPECT_FALSE(fs::exists(scratch / "old" / "remeshing.csv"));
+  }
+  // A blow the mesh cannot follow (a cell at Remeshing/Quality floor within
+  // a blow) is struck again from the state after the previous blow,
+  // remeshed. The coarse case at 3 J a blow, with the between-blow threshold
+  // below its meshes' quality (0.12): blow 1 leaves a smallest scaled
+  // Jacobian of 0.157, blow 2 takes it to 0.0995 within the blow (measured),
+  // below the floor of 0.1. Without the check, blow 2 would end on that mesh
+  // and the remesh would follow it.
+  TEST_F(RemeshingRun, ABlowTheMeshCannotFollowIsStruckAgainOnANewMesh)
+  {
+    const RunResult result =
+        run_coarse("subsection Impacts\nset Impact energy = 3\nend\n"
+                   "subsection Remeshing\nset Enable remeshing = true\n"
+                   "set Minimum scaled Jacobian = 0.12\nset Quality floor within a blow = 0.1\n"
+                   "set Minimum stable step fraction = 0\nend",
+                   "struck_again");
+    ASSERT_EQ(result.exit_status, 0) << result.standard_error;
+    EXPECT_NE(result.standard_output.find("blow 2 again from the state after blow 1, remeshed"),
+              std::string::npos)
+        << result.standard_output;
+    const Table remeshes = read_table(scratch / "struck_again" / "remeshing.csv");
+    const Table blows = read_table(scratch / "struck_again" / "depth_vs_impact.csv");
+    ASSERT_EQ(blows.rows.size(), 6u);
+    ASSERT_GE(remeshes.rows.size(), 1u);
+    EXPECT_EQ(remeshes.rows.front().at("blow"), 1.0);
+    EXPECT_EQ(remeshes.rows.front().at("accepted"), 1.0);
+    for (const auto &row : blows.rows)
+      {
+        EXPECT_EQ(row.at("blow"), static_cast<double>(&row - &blows.rows.front())) << "each blow once";
+        EXPECT_GT(row.at("min_scaled_jacobian"), 0.1) << "blow " << row.at("blow");
+      }
+    // Blow 2 starts where blow 1 came to rest (the remesh moves the tip by its re-equilibration only).
+    EXPECT_NEAR(blows.rows[2].at("depth_m") - blows.rows[2].at("increment_m"), blows.rows[1].at("depth_m"),
+                0.02 * blows.rows[1].at("increment_m"));
+  }
+
+  // Without remeshing a blow that makes a cell non-convex stops the run,
+  // naming the cell and the entry to switch on, with the blows before it
+  // kept. A soft soil (c = 500 Pa, E = 5 MPa) struck with 3 J turns a cell of
+  // the coarse mesh non-convex in blow 4 (measured scaled Jacobian -0.0023 at
+  // r = 17.8 mm, z = -15.0 mm; 0.073 at rest after blow 3).
+  TEST_F(RemeshingRun, AFixedMeshThatTurnsNonConvexStopsTheRunWithTheSoundBlowsKept)
+  {
+    const RunResult result =
+        run_coarse("subsection Soil\nset Cohesion = 500\nset Young's modulus = 5e6\nend\n"
+                   "subsection Impacts\nset Impact energy = 3\nend\n"
+                   "subsection Remeshing\nset Enable remeshing = false\nend",
+                   "non_convex");
+    EXPECT_NE(result.exit_status, 0);
+    EXPECT_NE(result.standard_error.find("stopped in blow 4"), std::string::npos) << result.standard_error;
+    EXPECT_NE(result.standard_error.find("scaled Jacobian"), std::string::npos) << result.standard_error;
+    EXPECT_NE(result.standard_error.find("Remeshing/Enable remeshing = true"), std::string::npos)
+        << result.standard_error;
+    const Table blows = read_table(scratch / "non_convex" / "depth_vs_impact.csv");
+    ASSERT_EQ(blows.rows.size(), 4u);
+    for (const auto &row : blows.rows)
+      EXPECT_GT(row.at("min_scaled_jacobian"), 0.0) << "blow " << row.at("blow");
+  }
+
+  // A remesh is due once the stable step has fallen below Remeshing/Minimum
+  // stable step fraction of the fresh mesh's, whatever the shape thresholds
+  // (here out of reach). The coarse case's first blow shrinks the step
+  // (the cells under the nose are compressed): at a fraction of 0.99 a remesh
+  // follows blow 1; at 0, none follows either blow.
+  TEST_F(RemeshingRun, ARemeshIsDueWhenTheStableStepHasShrunk)
+  {
+    const std::string two_blows_shape_thresholds_off =
+        "subsection Impacts\nset Number of impacts = 2\nend\n"
+        "subsection Remeshing\nset Enable remeshing = true\nset Minimum scaled Jacobian = 0.01\n"
+        "set Quality floor within a blow = 0\nset Maximum aspect ratio = 1000\n";
+    const RunResult due = run_coarse(
+        two_blows_shape_thresholds_off + "set Minimum stable step fraction = 0.99\nend", "step_due");
+    ASSERT_EQ(due.exit_status, 0) << due.standard_error;
+    const Table remeshes = read_table(scratch / "step_due" / "remeshing.csv");
+    ASSERT_EQ(remeshes.rows.size(), 1u);
+    EXPECT_EQ(remeshes.rows.front().at("blow"), 1.0);
+
+    const RunResult off =
+        run_coarse(two_blows_shape_thresholds_off + "set Minimum stable step fraction = 0\nend", "step_off");
+    ASSERT_EQ(off.exit_status, 0) << off.standard_error;
+    EXPECT_FALSE(fs::exists(scratch / "step_off" / "remeshing.csv"));
   }
 } // namespace

@@ -39,9 +39,12 @@ namespace
   const std::string coarse_file =
       std::string(PENETRATOR_SOURCE_DIR) + "/parameter_files/coarse_five_blows.prm";
   const std::string two_ranks = std::string(MPIEXEC_EXECUTABLE) + " -np 2";
-  const std::string four_blows = "subsection Impacts\nset Number of impacts = 4\nend\n";
-  const std::string remeshed = "subsection Remeshing\nset Enable remeshing = true\n"
-                               "set Minimum scaled Jacobian = 0.3\nend\n";
+  // On the fixed mesh: the checkpoints counted below are one a blow.
+  const std::string four_blows = "subsection Impacts\nset Number of impacts = 4\nend\n"
+                                 "subsection Remeshing\nset Enable remeshing = false\nend\n";
+  const std::string remeshed =
+      "subsection Remeshing\nset Enable remeshing = true\n"
+      "set Minimum scaled Jacobian = 0.3\nset Minimum stable step fraction = 0\nend\n";
 
   /// The run's results as the comparison sees them: file name -> content.
   std::map<std::string, std::string> results(const fs::path &run)
