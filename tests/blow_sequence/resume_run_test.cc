@@ -42,9 +42,12 @@ namespace
   // On the fixed mesh: the checkpoints counted below are one a blow.
   const std::string four_blows = "subsection Impacts\nset Number of impacts = 4\nend\n"
                                  "subsection Remeshing\nset Enable remeshing = false\nend\n";
+  // Remeshed after blow 1 only, as the checkpoint numbers below count it
+  // (with the penetration through the plastic re-landings, as measured).
   const std::string remeshed =
       "subsection Remeshing\nset Enable remeshing = true\n"
-      "set Minimum scaled Jacobian = 0.3\nset Minimum stable step fraction = 0\nend\n";
+      "set Minimum scaled Jacobian = 0.3\nset Minimum stable step fraction = 0\nend\n"
+      "subsection Blow sequence\nset Penetration phase = plastic re-landings\nend\n";
 
   /// The run's results as the comparison sees them: file name -> content.
   std::map<std::string, std::string> results(const fs::path &run)
