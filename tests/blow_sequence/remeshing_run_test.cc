@@ -295,4 +295,41 @@ namespace
     ASSERT_EQ(off.exit_status, 0) << off.standard_error;
     EXPECT_FALSE(fs::exists(scratch / "step_off" / "remeshing.csv"));
   }
+  // 1 and 2 ranks give the same depth curve across remeshes: the mesh is
+  // made on rank 0 and broadcast, the transfer's and the engine's sums are
+  // fixed-point. The coarse case, 3 blows, every new mesh taken after blows 1
+  // and 2. The depths and increments agree to the 12 digits written; the
+  // energy residuals to 1e-12 J (an energy total still sums in rank order:
+  // measured 1.0e-15 J at blow 2).
+  TEST_F(RemeshingRun, OneAndTwoRanksGiveTheSameCurveAcrossTwoRemeshes)
+  {
+    const std::string case_text = read(coarse_file) + "\nsubsection Impacts\nset Number of impacts = 3\nend\n"
+                                                      "subsection Remeshing\nset Every number of blows = 1\n"
+                                                      "set Reject a worse mesh = false\nend\n";
+    const RunResult one = run_file(case_text, "one_rank");
+    ASSERT_EQ(one.exit_status, 0) << one.standard_error;
+    const RunResult two = run_file(case_text, "two_ranks", two_ranks);
+    ASSERT_EQ(two.exit_status, 0) << two.standard_error;
+    for (const char *run : {"one_rank", "two_ranks"})
+      {
+        const Table remeshes = read_table(scratch / run / "remeshing.csv");
+        ASSERT_EQ(remeshes.rows.size(), 2u) << run;
+        for (const auto &row : remeshes.rows)
+          EXPECT_EQ(row.at("accepted"), 1.0) << run << ", blow " << row.at("blow");
+      }
+    const Table serial = read_table(scratch / "one_rank" / "depth_vs_impact.csv");
+    const Table parallel = read_table(scratch / "two_ranks" / "depth_vs_impact.csv");
+    ASSERT_EQ(serial.rows.size(), 4u);
+    ASSERT_EQ(parallel.rows.size(), 4u);
+    for (unsigned int blow = 0; blow < 4; ++blow)
+      {
+        for (const char *column : {"depth_m", "increment_m", "peak_force_N", "steps"})
+          EXPECT_EQ(serial.text[blow].at(column), parallel.text[blow].at(column))
+              << "blow " << blow << ", " << column;
+        EXPECT_NEAR(serial.rows[blow].at("energy_residual_J"), parallel.rows[blow].at("energy_residual_J"),
+                    1e-12)
+            << "blow " << blow;
+      }
+    EXPECT_EQ(read(scratch / "one_rank" / "comparison.csv"), read(scratch / "two_ranks" / "comparison.csv"));
+  }
 } // namespace
