@@ -64,16 +64,6 @@ namespace penetrator::blow_sequence
     }
   } // namespace
 
-  UnsoundMeshError::UnsoundMeshError(const unsigned int blow, const double scaled_jacobian,
-                                     const double cell_radius, const double cell_height, const std::string &what)
-      : std::runtime_error(what)
-      , blow(blow)
-      , scaled_jacobian(scaled_jacobian)
-      , cell_radius(cell_radius)
-      , cell_height(cell_height)
-  {
-  }
-
   std::unique_ptr<solver::PenetratorContact<2>>
   FiniteElementPenetration::Implementation::make_contact(const solver::RigidBodyState<2> &state,
                                                          const double penetration_tolerance)
@@ -133,8 +123,7 @@ namespace penetrator::blow_sequence
     const double quality_floor = sequence.remeshing.floor_within_blow();
     const auto throw_unsound_mesh = [&](const std::string &cause) {
       const solver::LeastConvexCell<2> cell = solver::find_least_convex_cell(*soil, communicator);
-      throw UnsoundMeshError(blow, cell.scaled_jacobian, cell.centre[0], cell.centre[1],
-                             unsound_mesh_text(blow, cell, quality_floor, cause));
+      throw UnsoundMeshError(unsound_mesh_text(blow, cell, quality_floor, cause));
     };
     const auto start_damped_settling = [&] {
       soil->set_local_damping(sequence.settling_damping_factor);

@@ -170,19 +170,15 @@ namespace penetrator::blow_sequence
    * A blow stopped because its mesh can no longer follow it: a cell's
    * smallest scaled Jacobian reached Remeshing/Quality floor within a blow
    * (0 without remeshing: a non-convex cell), or an element turned inside
-   * out in a step. The model's state is that of the moment, not at rest:
-   * the run goes back to its last checkpoint. Thrown on every rank alike.
+   * out in a step; the message names the blow and the worst cell's scaled
+   * Jacobian and position. The model's state is that of the moment, not at
+   * rest: the run goes back to its last checkpoint. Thrown on every rank
+   * alike.
    */
   class UnsoundMeshError : public std::runtime_error
   {
   public:
-    UnsoundMeshError(unsigned int blow, double scaled_jacobian, double cell_radius, double cell_height,
-                     const std::string &what);
-
-    unsigned int blow;
-    double scaled_jacobian; ///< of the worst cell, dimensionless
-    double cell_radius;     ///< r of the worst cell's centre, m
-    double cell_height;     ///< z of the worst cell's centre, m (0 at the initial surface)
+    using std::runtime_error::runtime_error;
   };
 
   /**
