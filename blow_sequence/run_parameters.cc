@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <deal.II/base/parameter_handler.h>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -93,6 +94,13 @@ namespace penetrator::blow_sequence
           "Dilatancy angle", "15", Double(),
           "Dilatancy angle of the non-associated plastic flow (finite-element model). Unit: deg. "
           "Range: [0, friction angle].");
+      prm.declare_entry(
+          "Minimum density", "0", Double(),
+          "Density of the regolith in its loosest, critical state (finite-element model): where "
+          "plastic dilation has lowered a point's density from Density to this value, its plastic "
+          "flow turns isochoric (dilatancy 0), a dilatancy cut-off. 0 for none: a constant "
+          "dilatancy angle then loosens soil sheared by the nose without end. Unit: kg/m^3. "
+          "Range: [0, Density).");
       prm.declare_entry(
           "Tension cut-off", "apex", Anything(),
           "Tensile strength at which the tension cut-off acts (finite-element model): 'apex' for "
@@ -202,6 +210,12 @@ namespace penetrator::blow_sequence
       mc.cohesion = prm.get_double("Cohesion");
       mc.friction_angle = prm.get_double("Friction angle") * degree;
       mc.dilatancy_angle = prm.get_double("Dilatancy angle") * degree;
+      // The plastic volumetric strain is the sum of the increments' traces, a
+      // logarithmic measure: the density falls to rho_min at ln(rho / rho_min).
+      const double minimum_density =
+          get_checked(prm, s, "Minimum density", "kg/m^3", {0.0, true, p.density, false});
+      mc.dilation_limit = minimum_density > 0.0 ? std::log(p.density / minimum_density)
+                                                : std::numeric_limits<double>::infinity();
       const std::string cutoff = prm.get("Tension cut-off");
       if (cutoff == "apex")
         mc.tension_cutoff = materials::MohrCoulombParameters::tension_cutoff_at_apex;

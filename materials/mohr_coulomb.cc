@@ -127,11 +127,18 @@ namespace penetrator::materials
           }
       return derivative;
     }
+
+    MohrCoulombParameters isochoric(MohrCoulombParameters parameters)
+    {
+      parameters.dilatancy_angle = 0.0;
+      return parameters;
+    }
   } // namespace
 
   MohrCoulomb::MohrCoulomb(const MohrCoulombParameters &parameters)
       : parameters_(parameters)
       , principal_return_(parameters)
+      , critical_state_return_(isochoric(parameters))
   {
   }
 
@@ -235,12 +242,13 @@ namespace penetrator::materials
     std::array<dealii::Tensor<1, 3>, 3> directions;
     MohrCoulombReturn::PrincipalJacobian jacobian;
     MohrCoulombReturn::PrincipalJacobian *const jacobian_wanted = derivative != nullptr ? &jacobian : nullptr;
+    const MohrCoulombReturn &flow = flow_return(state);
     if (has_principal_axis_2(state.stress))
       {
         double radius;
         trial = planar_principal_values(state.stress, radius);
         principal_stress = trial;
-        result.return_type = principal_return_.return_map(principal_stress, jacobian_wanted);
+        result.return_type = flow.return_map(principal_stress, jacobian_wanted);
         if (result.return_type == ReturnType::elastic)
           return elastic();
         directions = planar_principal_directions(state.stress, radius);
@@ -258,7 +266,7 @@ namespace penetrator::materials
             directions[i] = pairs[i].second;
           }
         principal_stress = trial;
-        result.return_type = principal_return_.return_map(principal_stress, jacobian_wanted);
+        result.return_type = flow.return_map(principal_stress, jacobian_wanted);
         if (result.return_type == ReturnType::elastic)
           return elastic();
       }

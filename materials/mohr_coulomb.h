@@ -114,6 +114,7 @@ namespace penetrator::materials
     }
 
     const MohrCoulombParameters &parameters() const { return parameters_; }
+    /** The return of a point below the dilation limit, with the dilatancy angle of the parameters. */
     const MohrCoulombReturn &principal_return() const { return principal_return_; }
 
   private:
@@ -125,7 +126,16 @@ namespace penetrator::materials
                                  const dealii::SymmetricTensor<2, 3> &trial,
                                  const dealii::SymmetricTensor<2, 3> &end) const;
 
+    /** The return whose flow the point's plastic history calls for (see dilation_limit). */
+    const MohrCoulombReturn &flow_return(const MaterialPointState &state) const
+    {
+      return state.plastic_volumetric_strain < parameters_.dilation_limit ? principal_return_
+                                                                          : critical_state_return_;
+    }
+
     MohrCoulombParameters parameters_;
     MohrCoulombReturn principal_return_;
+    /** The same surface and elasticity with isochoric flow (psi = 0), beyond the dilation limit. */
+    MohrCoulombReturn critical_state_return_;
   };
 } // namespace penetrator::materials

@@ -60,6 +60,10 @@ namespace penetrator::materials
                            range.str(), "at most Soil/Friction angle");
       }
 
+    if (!(parameters.dilation_limit > 0.0))
+      throw_out_of_range("The plastic dilation limit ln(Soil/Density / Soil/Minimum density)",
+                         parameters.dilation_limit, "", "(0, inf]", "Soil/Minimum density below Soil/Density");
+
     if (parameters.tension_cutoff != MohrCoulombParameters::tension_cutoff_at_apex)
       {
         const double apex = apex_stress(parameters);

@@ -25,6 +25,15 @@ namespace penetrator::materials
     /** psi in rad, in [0, phi]. */
     double dilatancy_angle = 0.2617993877499509;
     /**
+     * The plastic volumetric strain (MaterialPointState::plastic_volumetric_strain,
+     * dilation positive) at which a point has reached its loosest, critical
+     * state: from there on it flows without volume change (psi = 0). A
+     * constant dilatancy angle alone lets sheared soil loosen without end,
+     * to a tenth of its density in the reference run. In (0, inf]; infinity
+     * (the default) for no limit.
+     */
+    double dilation_limit = std::numeric_limits<double>::infinity();
+    /**
      * Largest admissible principal stress (tension positive) in Pa, in
      * [0, c cot(phi)], or tension_cutoff_at_apex (the default) for the apex
      * c cot(phi) itself.

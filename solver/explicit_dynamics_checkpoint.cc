@@ -171,7 +171,7 @@ namespace penetrator::solver
       parameters.add(value);
     const materials::MohrCoulombParameters &soil = m.material.parameters();
     for (const double value : {soil.youngs_modulus, soil.poissons_ratio, soil.cohesion, soil.friction_angle,
-                               soil.dilatancy_angle, soil.tension_cutoff})
+                               soil.dilatancy_angle, soil.dilation_limit, soil.tension_cutoff})
       parameters.add(value);
     parameters.add(m.parameters.mean_dilatation ? 1.0 : 0.0);
     parameters.add(m.absorbing_nodes);

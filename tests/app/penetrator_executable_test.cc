@@ -95,6 +95,11 @@ namespace
        "Dilatancy angle",
        "50",
        {"Soil/Dilatancy angle", "50", "[0, 45] deg"}},
+      {"minimum_density_above_density",
+       "Soil",
+       "Minimum density",
+       "2000",
+       {"Soil/Minimum density", "2000 kg/m^3", "[0, 1800) kg/m^3"}},
       {"incompressible", "Soil", "Poisson's ratio", "0.5", {"Soil/Poisson's ratio", "0.5", "(-1, 0.5)"}},
       {"zero_stiffness", "Soil", "Young's modulus", "0", {"Soil/Young's modulus", "(0, inf) Pa"}},
       {"cut_off_above_apex",
@@ -290,8 +295,8 @@ TEST_F(PenetratorExecutable, PrintedDefaultsAreACompleteDocumentedParameterFile)
       else
         documentation.clear();
     }
-  // The fifteen subsections' 70 entries (update when entries are added).
-  EXPECT_EQ(entries, 70u);
+  // The fifteen subsections' 71 entries (update when entries are added).
+  EXPECT_EQ(entries, 71u);
   for (const char *subsection :
        {"Penetrator", "Soil", "Environment", "Impacts", "Closed-form model", "Output", "Parameter sweep",
         "Soil domain", "Mesh", "Time stepping", "Boundary conditions", "Contact", "Blow sequence",

@@ -45,3 +45,10 @@ add_gtest(consistent_tangent_test
   DEPENDS
     materials_test_support materials GTest::gtest_main
   LABELS unit)
+
+add_gtest(dilation_limit_test
+  SOURCES
+    dilation_limit_test.cc
+  DEPENDS
+    materials_test_support materials GTest::gtest_main
+  LABELS unit)
