@@ -29,6 +29,13 @@ namespace penetrator::solver
                       "safety factor (0.5625 at f = 0.8), beyond which the contact makes the time step "
                       "unstable. Larger is stiffer: the static penetration is about (strain) x (cell "
                       "size) / (4 alpha).");
+    prm.declare_entry("Penalty frequency", "node", dealii::Patterns::Selection("node|mesh"),
+                      "Whose stable time step sets omega in the penalty stiffness: 'node', that of the "
+                      "cells around the node (the contact's stiffness follows the soil it presses on); "
+                      "'mesh', the whole mesh's, so that a small or loosened cell anywhere stiffens every "
+                      "contact spring (after a remesh of the reference case by 3 times, and its blows "
+                      "chatter: peak force 1.4 kN instead of 0.96 kN). Both are stable under the bound on "
+                      "Penalty factor. Penalty method only.");
     prm.declare_entry("Tangential penalty ratio", "0.5", Double(0.0),
                       "Stiffness of the tangential stick spring as a fraction of the normal penalty "
                       "stiffness; dimensionless, in (0, 1]. The spring lets a node creep by at most "
@@ -44,6 +51,7 @@ namespace penetrator::solver
     prm.enter_subsection("Contact");
     method = prm.get("Method") == "penalty" ? Method::penalty : Method::kinematic;
     penalty_factor = prm.get_double("Penalty factor");
+    penalty_frequency = prm.get("Penalty frequency") == "node" ? PenaltyFrequency::node : PenaltyFrequency::mesh;
     tangential_penalty_ratio = prm.get_double("Tangential penalty ratio");
     initial_penetration_tolerance = prm.get_double("Initial penetration tolerance");
     prm.leave_subsection();

@@ -13,12 +13,13 @@ namespace penetrator::solver
    * coefficient is not here: it is tan(Soil/Interface friction angle).
    *
    * Penalty rule: node i in contact gets the normal stiffness
-   *   k_n,i = alpha m_i omega^2,  omega = 2 / (dt_stable / f),
-   * with m_i its lumped mass, f the CFL safety factor and dt_stable the
-   * engine's stable step (which includes f), so omega is the engine's
-   * estimate of the highest eigenfrequency of the soil. The contact springs
-   * raise that frequency by at most a factor sqrt(1 + alpha); central
-   * differences at dt_stable = f 2 / omega then stay stable if and only if
+   *   k_n,i = alpha m_i omega_i^2,  omega_i = 2 / (dt_i / f),
+   * with m_i its lumped mass, f the CFL safety factor and dt_i the stable
+   * step (which includes f) of the cells around node i (PenaltyFrequency::node)
+   * or of the whole mesh (PenaltyFrequency::mesh), so omega_i is the engine's
+   * estimate of the highest eigenfrequency of those cells. The contact
+   * springs raise node i's frequency by at most a factor sqrt(1 + alpha);
+   * central differences at the mesh's step dt <= dt_i then stay stable if
    * alpha <= 1 / f^2 - 1. The tangential stick stiffness is
    * k_t,i = ratio k_n,i with ratio <= 1, so it never sets the limit.
    */
@@ -45,6 +46,20 @@ namespace penetrator::solver
     Method method = Method::penalty;
     /// alpha above, dimensionless, in (0, 1 / f^2 - 1]; penalty method only.
     double penalty_factor = 0.5;
+    /**
+     * Whose stable step sets omega_i above ("Contact/Penalty frequency").
+     * node: the cells around node i. mesh: the whole mesh's, the same for
+     * every node; then a remote cell that shrinks the step (a loosened cell
+     * of the heave after a remesh, 1/7 of the density) stiffens every
+     * contact spring with it, by 3 times in the reference run, and the
+     * contact chatters.
+     */
+    enum class PenaltyFrequency
+    {
+      node,
+      mesh
+    };
+    PenaltyFrequency penalty_frequency = PenaltyFrequency::node;
     /// k_t / k_n, dimensionless, in (0, 1]; penalty method only.
     double tangential_penalty_ratio = 0.5;
     /**

@@ -31,6 +31,7 @@ namespace penetrator::solver
     double elastic = 0.0, plastic = 0.0, viscous = 0.0;
 
     const unsigned int n_cells = cell_active_index.size();
+    cell_critical_step.assign(n_cells, std::numeric_limits<double>::max());
     for (unsigned int c = 0; c < n_cells; ++c)
       {
         const unsigned int *dofs = &cell_dofs[c * dofs_per_cell];
@@ -188,9 +189,9 @@ namespace penetrator::solver
                            (-midpoint_volumetric_increment[q]) * 0.5 * (start_volume[q] + volume[q]);
                 viscous_pressure[point] = point_viscous_pressure;
               }
-            smallest_step =
-                std::min(smallest_step, length[q] / (viscous_speed + std::sqrt(viscous_speed * viscous_speed +
-                                                                               wave_speed * wave_speed)));
+            cell_critical_step[c] =
+                std::min(cell_critical_step[c],
+                         length[q] / (viscous_speed + std::sqrt(viscous_speed * viscous_speed + wave_speed * wave_speed)));
 
             // Isotropic part the forces add to the point's stress: the bulk
             // viscosity, and with mean dilatation the cell's mean pressure in
@@ -212,6 +213,7 @@ namespace penetrator::solver
         for (unsigned int v = 0; v < n_vertices; ++v)
           for (unsigned int d = 0; d < dim; ++d)
             internal_force_sum->add(dofs[v * dim + d], force[v][d]);
+        smallest_step = std::min(smallest_step, cell_critical_step[c]);
       }
     internal_force_sum->compress();
     for (unsigned int i = 0; i < n_owned_dofs; ++i)
@@ -412,6 +414,28 @@ namespace penetrator::solver
   double ExplicitDynamics<dim>::stable_time_step() const
   {
     return impl->stable_step;
+  }
+
+  template <int dim>
+  std::vector<double> ExplicitDynamics<dim>::owned_node_stable_time_steps() const
+  {
+    const Implementation &m = *impl;
+    // The smallest step of a node's cells, ghost cells' shares sent to the node's owner.
+    typename Implementation::DistributedVector smallest(m.partitioner);
+    for (unsigned int i = 0; i < smallest.locally_owned_size() + m.partitioner->n_ghost_indices(); ++i)
+      smallest.local_element(i) = std::numeric_limits<double>::max();
+    for (unsigned int c = 0; c < m.cell_critical_step.size(); ++c)
+      for (unsigned int v = 0; v < Implementation::n_vertices; ++v)
+        {
+          double &entry = smallest.local_element(m.cell_dofs[(c * Implementation::n_vertices + v) * dim]);
+          entry = std::min(entry, m.cell_critical_step[c]);
+        }
+    smallest.compress(VectorOperation::min);
+    std::vector<double> steps;
+    steps.reserve(m.node_dofs.size());
+    for (const auto &dofs : m.node_dofs)
+      steps.push_back(m.parameters.cfl_safety_factor * smallest.local_element(dofs[0]));
+    return steps;
   }
 
   template <int dim>

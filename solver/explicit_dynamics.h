@@ -159,6 +159,14 @@ namespace penetrator::solver
 
     /// Stable time step of the current configuration (s), safety factor included.
     double stable_time_step() const;
+    /**
+     * For each locally owned node (in the order of owned_node_masses()), the
+     * stable time step of the cells around it alone (s), safety factor
+     * included, as of the last step: the smallest of them is
+     * stable_time_step(). A contact that scales its stiffness with a node's
+     * own frequency does not stiffen when a remote cell shrinks the step.
+     */
+    std::vector<double> owned_node_stable_time_steps() const;
     /// One explicit step of length stable_time_step().
     void advance();
     /// One explicit step of the given length (s); it must not exceed the stable one.

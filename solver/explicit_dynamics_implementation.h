@@ -258,6 +258,8 @@ namespace penetrator::solver
     unsigned int steps = 0;
     double previous_time_step = 0.0;
     double stable_step = 0.0;
+    /// The stable step of each locally owned cell at the last step, without the safety factor (s).
+    std::vector<double> cell_critical_step;
     EnergyBalance energy;
 
     std::vector<std::pair<double, std::string>> pvd_records;

@@ -116,10 +116,16 @@ namespace penetrator::solver
   template <int dim>
   void PenetratorContact<dim>::Implementation::update_penalty()
   {
-    const double omega = 2.0 * cfl_safety_factor / engine.stable_time_step();
+    const std::vector<double> steps =
+        parameters.penalty_frequency == ContactParameters::PenaltyFrequency::node
+            ? engine.owned_node_stable_time_steps()
+            : std::vector<double>(masses.size(), engine.stable_time_step());
     normal_stiffness.resize(masses.size());
     for (unsigned int i = 0; i < masses.size(); ++i)
-      normal_stiffness[i] = parameters.penalty_factor * masses[i] * omega * omega;
+      {
+        const double omega = 2.0 * cfl_safety_factor / steps[i];
+        normal_stiffness[i] = parameters.penalty_factor * masses[i] * omega * omega;
+      }
   }
 
   template <int dim>

@@ -181,6 +181,7 @@ namespace penetrator::solver
     for (const bool free : m.body.free_directions)
       out.value<std::uint8_t>(free);
     out.value<std::uint8_t>(static_cast<std::uint8_t>(m.parameters.method));
+    out.value<std::uint8_t>(static_cast<std::uint8_t>(m.parameters.penalty_frequency));
     return out.bytes();
   }
 

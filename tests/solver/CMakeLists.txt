@@ -9,6 +9,7 @@ add_gtest(output_test SOURCES output_test.cc DEPENDS solver solver_test_main LAB
 add_gtest(explicit_dynamics_parameters_test SOURCES explicit_dynamics_parameters_test.cc
   DEPENDS solver GTest::gtest_main LABELS unit)
 add_gtest(time_step_and_bulk_viscosity_test SOURCES time_step_and_bulk_viscosity_test.cc DEPENDS solver solver_test_main LABELS unit)
+add_gtest(node_stable_step_test SOURCES node_stable_step_test.cc DEPENDS solver solver_test_main LABELS unit MPI_RANKS 2)
 add_gtest(nodal_force_callback_test SOURCES nodal_force_callback_test.cc DEPENDS solver solver_test_main LABELS unit)
 add_gtest(circular_punch_limit_load_test SOURCES circular_punch_limit_load_test.cc DEPENDS solver solver_test_main
   LABELS integration TIMEOUT 600)
@@ -31,6 +32,7 @@ add_gtest(contact_energy_test SOURCES contact_energy_test.cc DEPENDS solver solv
 add_gtest(contact_kinematic_test SOURCES contact_kinematic_test.cc DEPENDS solver solver_test_main LABELS unit)
 add_gtest(contact_prescribed_velocity_test SOURCES contact_prescribed_velocity_test.cc DEPENDS solver solver_test_main LABELS unit)
 add_gtest(contact_refusals_test SOURCES contact_refusals_test.cc DEPENDS solver solver_test_main LABELS unit)
+add_gtest(contact_penalty_frequency_test SOURCES contact_penalty_frequency_test.cc DEPENDS solver solver_test_main LABELS unit)
 add_gtest(contact_mpi_test SOURCES contact_mpi_test.cc DEPENDS solver solver_test_main LABELS unit MPI_RANKS 2 TIMEOUT 120)
 add_gtest(contact_flat_punch_test SOURCES contact_flat_punch_test.cc DEPENDS solver solver_test_main LABELS integration)
 add_gtest(contact_nose_indentation_test SOURCES contact_nose_indentation_test.cc DEPENDS solver solver_test_main LABELS integration)

@@ -49,10 +49,12 @@ TEST(ContactParameters, ParsesTheContactSubsection)
                               "  set Penalty factor = 0.25\n"
                               "  set Tangential penalty ratio = 0.75\n"
                               "  set Initial penetration tolerance = 2e-5\n"
+                              "  set Penalty frequency = mesh\n"
                               "end\n");
   ContactParameters parameters;
   parameters.parse_parameters(prm);
   EXPECT_EQ(parameters.penalty_factor, 0.25);
+  EXPECT_EQ(parameters.penalty_frequency, ContactParameters::PenaltyFrequency::mesh);
   EXPECT_EQ(parameters.tangential_penalty_ratio, 0.75);
   EXPECT_EQ(parameters.initial_penetration_tolerance, 2e-5);
 
@@ -63,6 +65,8 @@ TEST(ContactParameters, ParsesTheContactSubsection)
   parsed_defaults.parse_parameters(default_prm);
   EXPECT_EQ(parsed_defaults.penalty_factor, defaults.penalty_factor);
   EXPECT_EQ(parsed_defaults.tangential_penalty_ratio, defaults.tangential_penalty_ratio);
+  EXPECT_EQ(parsed_defaults.penalty_frequency, ContactParameters::PenaltyFrequency::node);
+  EXPECT_EQ(defaults.penalty_frequency, ContactParameters::PenaltyFrequency::node);
   // The default must be stable with the engine's default safety factor.
   EXPECT_NO_THROW(defaults.check_stability(ExplicitDynamicsParameters().cfl_safety_factor));
 
