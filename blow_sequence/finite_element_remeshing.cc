@@ -176,9 +176,13 @@ namespace penetrator::blow_sequence
           // its surface: neither off it on a chord of the concave nose (struck by
           // the next blow, it rattles against the nose) nor inside it (a spring
           // loaded without work). A tenth of the near-axis size (0.4 mm in the
-          // coarse case) covers the moves measured there, up to 0.27 mm.
+          // coarse case) covers the moves measured there, up to 0.27 mm. A
+          // vertex inside it goes onto it whatever the old contact, up to a
+          // quarter of that size (0.5 mm in the reference case, where chords
+          // across the shoulder cut 0.2 to 0.4 mm in).
           const geometry::ContactBoundarySnap snap = geometry::snap_contact_boundary_to_penetrator(
-              mesh, outline, *m.surface, m.contact->tip_height(), 0.1 * m.parameters.mesh.size_near_axis);
+              mesh, outline, *m.surface, m.contact->tip_height(), 0.1 * m.parameters.mesh.size_near_axis,
+              0.25 * m.parameters.mesh.size_near_axis);
           record.contact_vertices_moved = snap.vertices_moved;
           record.largest_contact_move = snap.largest_move;
           triangulation = std::make_unique<dealii::parallel::distributed::Triangulation<2>>(m.communicator);

@@ -13,12 +13,13 @@ namespace penetrator::geometry
   ContactBoundarySnap snap_contact_boundary_to_penetrator(SoilMesh<2> &new_mesh,
                                                           const SoilOutline &old_outline,
                                                           const RigidSurface<2> &surface,
-                                                          const double tip_height, const double largest_move)
+                                                          const double tip_height, const double largest_move,
+                                                          const double largest_inward_move)
   {
-    if (!(largest_move >= 0.0))
-      throw std::invalid_argument(
-          "snap_contact_boundary_to_penetrator: the largest move = " + std::to_string(largest_move) +
-          " m is outside the allowed range [0, inf) m");
+    for (const double move : {largest_move, largest_inward_move})
+      if (!(move >= 0.0))
+        throw std::invalid_argument("snap_contact_boundary_to_penetrator: a largest move = " + std::to_string(move) +
+                                    " m is outside the allowed range [0, inf) m");
     // The nose pushes aside the soil of the top surface and, below it, the
     // soil that lay against the guide rod: both boundaries can touch it.
     const auto can_touch = [](const unsigned int boundary_id) {
@@ -49,7 +50,8 @@ namespace penetrator::geometry
         dealii::Point<2> &vertex = new_mesh.vertices[v];
         const SurfaceProjection<2> projection = surface.project(vertex, tip_height);
         const double distance_to_surface = std::abs(projection.signed_distance);
-        if (!(distance_to_surface > 0.0 && distance_to_surface <= largest_move))
+        const bool inside = projection.signed_distance < 0.0 && distance_to_surface <= largest_inward_move;
+        if (!inside && !(distance_to_surface > 0.0 && distance_to_surface <= largest_move))
           continue;
         std::size_t nearest = 0;
         double nearest_distance = std::numeric_limits<double>::max();
@@ -59,7 +61,7 @@ namespace penetrator::geometry
               nearest_distance = distance;
               nearest = i;
             }
-        if (old_vertices.empty() || !old_in_contact[nearest])
+        if (!inside && (old_vertices.empty() || !old_in_contact[nearest]))
           continue;
         vertex = projection.closest_point;
         ++report.vertices_moved;

@@ -29,19 +29,27 @@ namespace penetrator::geometry
    *   micrometres) carries the spring 1/2 k p^2 of its new, larger lumped
    *   mass from the first step on, energy no work paid for.
    *
+   * - deep inside it: where the outline turns around the penetrator's
+   *   convex shoulder, or the heave leans on the shell, a chord of the
+   *   thinned outline cuts into the penetrator: its new vertices lie inside
+   *   by 0.2 to 0.4 mm (the reference run, blows 47 to 57), more than the
+   *   contact lets a new boundary start inside, so the remesh was refused.
+   *
    * Every vertex of a boundary face of @p new_mesh that can touch the
-   * penetrator (top surface, guide rod) and lies at most @p largest_move
-   * (m) from the penetrator's surface, on either side, moves to its closest
-   * point on that surface (the contact's own RigidSurface, tip at
-   * @p tip_height, m) if the nearest such vertex of @p old_outline (the old
-   * mesh in its current configuration) lay on or inside the penetrator.
+   * penetrator (top surface, guide rod) moves to its closest point on the
+   * penetrator's surface (the contact's own RigidSurface, tip at
+   * @p tip_height, m) if it lies inside the penetrator by at most
+   * @p largest_inward_move (m), or if it lies outside by at most
+   * @p largest_move (m) and the nearest such vertex of @p old_outline (the
+   * old mesh in its current configuration) lay on or inside the penetrator.
    * Vertices of the free surface (their nearest old vertex out of contact)
    * and vertices farther away stay where they are. Deterministic: every
    * rank given the same mesh and outline gets the same result.
-   * Throws std::invalid_argument for a negative @p largest_move.
+   * Throws std::invalid_argument for a negative @p largest_move or
+   * @p largest_inward_move.
    */
   ContactBoundarySnap snap_contact_boundary_to_penetrator(SoilMesh<2> &new_mesh,
                                                           const SoilOutline &old_outline,
                                                           const RigidSurface<2> &surface, double tip_height,
-                                                          double largest_move);
+                                                          double largest_move, double largest_inward_move);
 } // namespace penetrator::geometry

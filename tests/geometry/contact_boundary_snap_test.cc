@@ -1,5 +1,6 @@
 // snap_contact_boundary_to_penetrator(): a remeshed boundary goes back onto
-// the penetrator where the old soil touched it, and only there. The oracle
+// the penetrator where the old soil touched it, and wherever it lies inside
+// it by at most the largest inward move; nowhere else. The oracle
 // is the RigidSurface itself (the contact's own signed distance): a moved
 // vertex ends on the surface to round-off; the vertices that must stay are
 // bit for bit unchanged.
@@ -19,7 +20,8 @@ namespace
   // The reference penetrator (R = 17.5 mm, psi = 2), its tip 30 mm deep.
   const PenetratorShape reference_shape(0.0175, 2.0, 0.325);
   constexpr double tip_height = -0.030; // m
-  constexpr double largest_move = 4e-4; // m, a tenth of the coarse case's 4 mm near the axis
+  constexpr double largest_move = 4e-4;        // m, a tenth of the coarse case's 4 mm near the axis
+  constexpr double largest_inward_move = 1e-3; // m, a quarter of it
 
   class ContactBoundarySnapTest : public ::testing::Test
   {
@@ -79,9 +81,19 @@ namespace
     // 4: on the far boundary, which never touches the penetrator, however close.
     const Point<2> on_outer_side = middle + 1e-4 * normal_at(middle);
     mesh.vertices.push_back(on_outer_side);
-    mesh.boundary_faces = {{{0, 1}}, {{1, 2}}, {{2, 3}}, {{3, 4}}};
+    // 5: inside the shell by 0.6 mm, beyond the largest move, where the old
+    // soil was free (a chord across the heave): the soil cannot be there.
+    const Point<2> inside_shell(0.0175 - 6e-4, tip_height + 0.049);
+    mesh.vertices.push_back(inside_shell);
+    // 6: inside the shell deeper than the largest inward move: left for the contact to refuse.
+    const Point<2> deep_inside(0.0175 - 2e-3, tip_height + 0.049);
+    mesh.vertices.push_back(deep_inside);
+    mesh.boundary_faces = {{{0, 1}}, {{1, 2}}, {{2, 3}}, {{3, 4}}, {{2, 5}}, {{5, 6}}};
     mesh.boundary_face_ids = {soil_boundary_id::top_surface, soil_boundary_id::top_surface,
-                              soil_boundary_id::axis_or_guide_rod, soil_boundary_id::outer_side};
+                              soil_boundary_id::axis_or_guide_rod, soil_boundary_id::outer_side,
+                              soil_boundary_id::top_surface, soil_boundary_id::top_surface};
+    ASSERT_NEAR(signed_distance(inside_shell), -6e-4, 1e-12) << "test construction: on the shell";
+    ASSERT_LT(signed_distance(deep_inside), -largest_inward_move) << "test construction";
 
     const double standoff = signed_distance(mesh.vertices[0]);
     // The concave nose: the chord of 8 mm stands off by its sagitta, about (8 mm)^2 / (8 rho).
@@ -89,11 +101,14 @@ namespace
     ASSERT_LT(standoff, largest_move);
 
     const ContactBoundarySnap snap =
-        snap_contact_boundary_to_penetrator(mesh, old_outline, surface, tip_height, largest_move);
-    EXPECT_EQ(snap.vertices_moved, 2u);
-    EXPECT_DOUBLE_EQ(snap.largest_move, standoff);
+        snap_contact_boundary_to_penetrator(mesh, old_outline, surface, tip_height, largest_move,
+                                            largest_inward_move);
+    EXPECT_EQ(snap.vertices_moved, 3u);
+    EXPECT_NEAR(snap.largest_move, 6e-4, 1e-12);
     EXPECT_NEAR(signed_distance(mesh.vertices[0]), 0.0, 1e-12);
     EXPECT_NEAR(signed_distance(mesh.vertices[1]), 0.0, 1e-12);
+    EXPECT_NEAR(signed_distance(mesh.vertices[5]), 0.0, 1e-12);
+    EXPECT_EQ(mesh.vertices[6], deep_inside);
     EXPECT_EQ(mesh.vertices[2], beside_shell);
     EXPECT_EQ(mesh.vertices[3], far_off);
     EXPECT_EQ(mesh.vertices[4], on_outer_side);
@@ -103,7 +118,9 @@ namespace
   {
     SoilMesh<2> mesh;
     const SoilOutline old_outline;
-    EXPECT_THROW(snap_contact_boundary_to_penetrator(mesh, old_outline, surface, tip_height, -1e-4),
+    EXPECT_THROW(snap_contact_boundary_to_penetrator(mesh, old_outline, surface, tip_height, -1e-4, 1e-4),
+                 std::invalid_argument);
+    EXPECT_THROW(snap_contact_boundary_to_penetrator(mesh, old_outline, surface, tip_height, 1e-4, -1e-4),
                  std::invalid_argument);
   }
 } // namespace
