@@ -5,6 +5,7 @@
 #include "blow_sequence/finite_element_penetration.h"
 #include "blow_sequence/remeshing_table.h"
 #include "closed_form/closed_form_outputs.h"
+#include "closed_form/elastic_quake.h"
 #include "materials/mohr_coulomb.h"
 #include "plots/depth_curve_plot.h"
 
@@ -144,6 +145,14 @@ namespace penetrator::blow_sequence
           }
       }
 
+    // The closed form with the elastic quake of Sneddon's punch of the shell's
+    // radius on the FE model's elastic soil.
+    const std::vector<closed_form::ImpactRecord> closed_form_with_quake =
+        closed_form::quake_corrected_impact_sequence(
+            closed_form_model, closed_form.front().depth, parameters.impacts.impact_energy, n_blows,
+            closed_form::flat_punch_compliance(parameters.soil.mohr_coulomb.youngs_modulus,
+                                               parameters.soil.mohr_coulomb.poissons_ratio,
+                                               parameters.penetrator.shell_radius));
     // The closed-form curve from the FE settled depth, once blow 0 is done.
     std::vector<closed_form::ImpactRecord> closed_form_from_fe_start;
     const auto start_closed_form_from_fe_settling = [&] {
@@ -159,7 +168,7 @@ namespace penetrator::blow_sequence
         return;
       write_depth_vs_impact_csv((directory / "depth_vs_impact.csv").string(), records);
       write_comparison_csv((directory / "comparison.csv").string(), records, closed_form,
-                           closed_form_from_fe_start);
+                           closed_form_from_fe_start, closed_form_with_quake);
       plot_message = plots::plot_depth_curve(directory.string(), parameters.output.plot_format, true);
       // The zone's plot needs a frame, the first written at the end of blow 0.
       if (!records.empty())

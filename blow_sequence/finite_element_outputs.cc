@@ -45,21 +45,23 @@ namespace penetrator::blow_sequence
 
   void write_comparison_csv(const std::string &path, const std::vector<BlowRecord> &finite_element,
                             const std::vector<closed_form::ImpactRecord> &closed_form,
-                            const std::vector<closed_form::ImpactRecord> &closed_form_from_fe_start)
+                            const std::vector<closed_form::ImpactRecord> &closed_form_from_fe_start,
+                            const std::vector<closed_form::ImpactRecord> &closed_form_with_quake)
   {
     base::write_file_atomically(path, [&](std::ostream &out) {
       out.precision(12);
       out << "blow,fe_depth_m,closed_form_depth_m,ratio,closed_form_from_fe_start_depth_m,fe_increment_m,"
-             "closed_form_increment_from_fe_start_m,increment_ratio\n";
+             "closed_form_increment_from_fe_start_m,increment_ratio,closed_form_with_quake_depth_m\n";
       for (const BlowRecord &fe : finite_element)
         {
-          if (fe.blow == 0 || fe.blow >= closed_form.size() || fe.blow >= closed_form_from_fe_start.size())
+          if (fe.blow == 0 || fe.blow >= closed_form.size() || fe.blow >= closed_form_from_fe_start.size() ||
+              fe.blow >= closed_form_with_quake.size())
             continue;
           const double reference = closed_form[fe.blow].depth;
           const closed_form::ImpactRecord &shifted = closed_form_from_fe_start[fe.blow];
           out << fe.blow << ',' << fe.depth << ',' << reference << ',' << fe.depth / reference << ','
               << shifted.depth << ',' << fe.increment << ',' << shifted.increment << ','
-              << fe.increment / shifted.increment << '\n';
+              << fe.increment / shifted.increment << ',' << closed_form_with_quake[fe.blow].depth << '\n';
         }
     });
   }

@@ -49,12 +49,16 @@ namespace penetrator::blow_sequence
    *   @p closed_form_from_fe_start (closed_form_from_finite_element_start);
    * - fe_increment_m, closed_form_increment_from_fe_start_m: the depth gained
    *   by this blow in the FE run and in that shifted closed-form curve;
-   * - increment_ratio: FE increment over the shifted closed-form increment.
+   * - increment_ratio: FE increment over the shifted closed-form increment;
+   * - closed_form_with_quake_depth_m: the depth of @p closed_form_with_quake,
+   *   the closed form from its own D_0 with each blow's elastic quake paid
+   *   (closed_form/elastic_quake.h), the permanent set of pile driving.
    * @p closed_form_from_fe_start may be empty (the FE settling not done): no rows.
    */
   void write_comparison_csv(const std::string &path, const std::vector<BlowRecord> &finite_element,
                             const std::vector<closed_form::ImpactRecord> &closed_form,
-                            const std::vector<closed_form::ImpactRecord> &closed_form_from_fe_start);
+                            const std::vector<closed_form::ImpactRecord> &closed_form_from_fe_start,
+                            const std::vector<closed_form::ImpactRecord> &closed_form_with_quake);
 
   /**
    * The closed form's failure mechanism (closed_form_failure_mechanism.h) at

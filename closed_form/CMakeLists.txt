@@ -5,6 +5,7 @@ add_project_library(closed_form
     closed_form_calibration.cc
     closed_form_failure_mechanism.cc
     closed_form_model.cc
+    elastic_quake.cc
     closed_form_outputs.cc
     numerics/adaptive_quadrature.cc
     numerics/bracketed_root.cc

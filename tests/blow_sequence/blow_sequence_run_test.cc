@@ -117,7 +117,8 @@ namespace
     const Table closed_form = read_table(scratch / "serial" / "closed_form.csv");
     EXPECT_EQ(comparison.header,
               "blow,fe_depth_m,closed_form_depth_m,ratio,closed_form_from_fe_start_depth_m,"
-              "fe_increment_m,closed_form_increment_from_fe_start_m,increment_ratio");
+              "fe_increment_m,closed_form_increment_from_fe_start_m,increment_ratio,"
+              "closed_form_with_quake_depth_m");
     ASSERT_EQ(comparison.rows.size(), 5u);
     // The closed-form curve from the FE settled depth (its values are checked
     // against the model in impact_outputs_test): it starts at blow 0 of the
@@ -143,6 +144,9 @@ namespace
                     row.at("fe_increment_m") / row.at("closed_form_increment_from_fe_start_m"),
                     1e-10 * std::abs(row.at("increment_ratio")));
         shifted_previous = row.at("closed_form_from_fe_start_depth_m");
+        // The quake takes its share of every blow (its values: elastic_quake_test).
+        EXPECT_LT(row.at("closed_form_with_quake_depth_m"), row.at("closed_form_depth_m"));
+        EXPECT_GT(row.at("closed_form_with_quake_depth_m"), closed_form.rows[0].at("depth_m"));
       }
     // The current mesh's quality: the blows deform the mesh, so it changes
     // from blow to blow (the reference mesh's would not), and the aspect

@@ -105,13 +105,18 @@ TEST(ComparisonTable, HasTheClosedFormCurveFromTheFiniteElementStartAndTheIncrem
 
   const std::filesystem::path path =
       std::filesystem::temp_directory_path() / ("comparison_test_" + std::to_string(::getpid()) + ".csv");
-  blow_sequence::write_comparison_csv(path.string(), finite_element, closed_form, shifted);
+  // Any curve for the quake column: it is written as given (its values: elastic_quake_test).
+  std::vector<ImpactRecord> with_quake = closed_form;
+  for (ImpactRecord &record : with_quake)
+    record.depth *= 0.75;
+  blow_sequence::write_comparison_csv(path.string(), finite_element, closed_form, shifted, with_quake);
   std::string header;
   const auto rows = read_csv(path, header);
   std::filesystem::remove(path);
 
   EXPECT_EQ(header, "blow,fe_depth_m,closed_form_depth_m,ratio,closed_form_from_fe_start_depth_m,"
-                    "fe_increment_m,closed_form_increment_from_fe_start_m,increment_ratio");
+                    "fe_increment_m,closed_form_increment_from_fe_start_m,increment_ratio,"
+                    "closed_form_with_quake_depth_m");
   ASSERT_EQ(rows.size(), 5u);
   const double initial_energy = model.energy_function(settled);
   double previous = settled;
@@ -123,6 +128,7 @@ TEST(ComparisonTable, HasTheClosedFormCurveFromTheFiniteElementStartAndTheIncrem
       EXPECT_NEAR(row.at("fe_depth_m"), fe.depth, 1e-11 * fe.depth);
       EXPECT_NEAR(row.at("closed_form_depth_m"), closed_form[N].depth, 1e-11 * closed_form[N].depth);
       EXPECT_NEAR(row.at("ratio"), fe.depth / closed_form[N].depth, 1e-10);
+      EXPECT_NEAR(row.at("closed_form_with_quake_depth_m"), with_quake[N].depth, 1e-11 * with_quake[N].depth);
 
       // D_N = G^{-1}(G(D_0) + N W) from the FE settled depth.
       const double D_N = row.at("closed_form_from_fe_start_depth_m");
