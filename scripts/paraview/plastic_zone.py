@@ -1,7 +1,11 @@
 """Plastic zone of a penetrator run, measured by ParaView's own filters and rendered.
 
     xvfb-run -a pvbatch scripts/paraview/plastic_zone.py RUN_DIRECTORY \
-        --threshold 0.01 --blows 10 50 100 --output-directory OUT [--animation]
+        [--threshold 0.01] [--blows 10 50 100] [--output-directory OUT] [--animation]
+
+Without --threshold the run's own Output/Plastic strain threshold is used,
+read from RUN_DIRECTORY/run.log, so that the zone is the one of the run's
+plastic_zone_solver.csv; without a run log, that parameter's default, 0.01.
 
 For each chosen blow (a time value of RUN_DIRECTORY/solution.pvd):
   - the zone: the part of the soil where equivalent_plastic_strain is at
@@ -65,17 +69,40 @@ CSV_HEADER = "blow,plastic_zone_depth_below_tip_m,plastic_zone_radius_m,plastic_
 # Written by the run (blow_sequence/finite_element_outputs.h, write_failure_mechanism_series).
 MECHANISM_SERIES = "closed_form_failure_mechanism.pvd"
 YIELDING = "yielding"
+RUN_LOG = "run.log"
+# Output/Plastic strain threshold's default (blow_sequence/run_parameters.cc).
+DEFAULT_THRESHOLD = 0.01
 BELOW_THRESHOLD_GREY = [0.80, 0.80, 0.80]
 YIELDING_OUTLINE_COLOUR = [0.0, 0.85, 1.0]
 # Regions I, II, III: blue, green, magenta, apart from the strain's black-red-yellow.
 MECHANISM_COLOURS = [[0.15, 0.30, 1.0], [0.0, 0.65, 0.25], [0.85, 0.15, 0.85]]
 
 
+def run_threshold(run_directory):
+    """The run's Output/Plastic strain threshold, as its run.log echoes the parameter file, and where it came from."""
+    log = os.path.join(run_directory, RUN_LOG)
+    if not os.path.isfile(log):
+        return DEFAULT_THRESHOLD, f"the default of Output/Plastic strain threshold: no {log}"
+    in_output = False
+    with open(log, encoding="utf-8") as lines:
+        for line in lines:
+            words = line.split()
+            if words[:2] == ["subsection", "Output"]:
+                in_output = True
+            elif words[:1] == ["end"]:
+                in_output = False
+            elif in_output and line.split("#")[0].split("=")[0].split() == ["set", "Plastic", "strain", "threshold"]:
+                return float(line.split("#")[0].split("=")[1]), f"Output/Plastic strain threshold in {log}"
+    return DEFAULT_THRESHOLD, f"the default of Output/Plastic strain threshold: {log} does not set it"
+
+
 def parse_arguments():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("run_directory", help="directory with solution.pvd and penetrator.pvd")
-    parser.add_argument("--threshold", type=float, required=True,
-                        help="equivalent plastic strain at which a cell counts as plastic (> 0)")
+    parser.add_argument("--threshold", type=float, default=None,
+                        help="equivalent plastic strain at which a cell counts as plastic (> 0); default: "
+                             "the run's Output/Plastic strain threshold from RUN_DIRECTORY/run.log, or "
+                             f"{DEFAULT_THRESHOLD:g} (that parameter's default) without a run log")
     parser.add_argument("--blows", type=float, nargs="+",
                         help="time values (blow numbers) to measure; default: every frame")
     parser.add_argument("--output-directory", default=None,
@@ -93,6 +120,9 @@ def parse_arguments():
                         help="also write plastic_zone_mask_blow_<blow>.png: the zone alone in black, "
                              "framed as the section (for checking the framing)")
     arguments = parser.parse_args()
+    if arguments.threshold is None:
+        arguments.threshold, source = run_threshold(arguments.run_directory)
+        print(f"plastic_zone.py: threshold {arguments.threshold:g} ({source})")
     if not arguments.threshold > 0.0:
         parser.error(f"--threshold = {arguments.threshold:g} is outside the allowed range (0, inf)")
     if not arguments.margin >= 0.0:

@@ -12,7 +12,9 @@ add_gtest(penetrator_surface_output_test SOURCES penetrator_surface_output_test.
 # The two ParaView tests take turns: two `xvfb-run -a` started at once can
 # pick the same display.
 set(PARAVIEW_TEST_RUN_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plastic_zone_run)
-set(PARAVIEW_TEST_THRESHOLD 0.01)
+# Not 0.01, the script's own fallback: the zone check calls it without
+# --threshold, and it must find this one in the run's log.
+set(PARAVIEW_TEST_THRESHOLD 0.02)
 set(PARAVIEW_TEST_BLOWS 0 1 2)
 
 add_test(NAME paraview_make_run
@@ -25,7 +27,7 @@ set_tests_properties(paraview_make_run PROPERTIES
 
 add_test(NAME paraview_plastic_zone
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_plastic_zone.sh ${PARAVIEW_TEST_RUN_DIRECTORY}
-    ${PARAVIEW_TEST_THRESHOLD} ${CMAKE_CURRENT_BINARY_DIR}/plastic_zone_images ${PARAVIEW_TEST_BLOWS})
+    from-run-log ${CMAKE_CURRENT_BINARY_DIR}/plastic_zone_images ${PARAVIEW_TEST_BLOWS})
 set_tests_properties(paraview_plastic_zone PROPERTIES
   FIXTURES_REQUIRED paraview_run SKIP_RETURN_CODE 77 RESOURCE_LOCK x_display LABELS integration TIMEOUT 300)
 

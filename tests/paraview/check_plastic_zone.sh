@@ -6,6 +6,10 @@
 # and that it wrote the animation.
 #
 #   check_plastic_zone.sh RUN_DIRECTORY THRESHOLD OUTPUT_DIRECTORY BLOW...
+# THRESHOLD "from-run-log" calls the script without --threshold, as a user
+# may: it must then take the run's own threshold from its run.log (the run is
+# made with one other than the script's fallback, so taking the fallback
+# fails the comparison with the solver's measure).
 # Exits 77 (ctest: skipped) when ParaView's pvbatch or xvfb-run is missing.
 set -euo pipefail
 
@@ -27,7 +31,11 @@ rm -rf "${output_directory}"
 width=640
 height=480
 margin=0.3
-with_x_display pvbatch "${scripts}/plastic_zone.py" "${run_directory}" --threshold "${threshold}" \
+threshold_option=(--threshold "${threshold}")
+if [[ ${threshold} == from-run-log ]]; then
+  threshold_option=()
+fi
+with_x_display pvbatch "${scripts}/plastic_zone.py" "${run_directory}" "${threshold_option[@]}" \
   --blows "$@" --output-directory "${output_directory}" --image-size "${width}" "${height}" \
   --margin "${margin}" --animation --zone-masks
 
