@@ -32,6 +32,14 @@ namespace penetrator::blow_sequence
                       Double(),
                       "Cundall's local damping factor f on the soil in a damped settling. Unit: "
                       "dimensionless. Range: [0, 1); 0.8 is the usual choice for static convergence.");
+    prm.declare_entry("Settling mass scaling", defaults.settling_mass_scaling ? "true" : "false",
+                      dealii::Patterns::Bool(),
+                      "In a damped settling, which seeks the static rest state, soil that plastic dilation "
+                      "has loosened below Soil/Density moves with the inertia of Soil/Density (mass "
+                      "scaling): its small stable step would otherwise set the whole mesh's (in the "
+                      "reference run the heave beside the shell reaches 107 kg/m^3 by blow 40, and 90 % "
+                      "of a blow's steps are its settling). Gravity and the stresses keep the true "
+                      "densities, so the rest state is the same. Damped settling only.");
     prm.declare_entry("Settling damping ratio", base::default_value_text(defaults.settling_damping_ratio),
                       Double(),
                       "The penetrator's damper in a damped settling over the critical damping of the "
@@ -101,6 +109,7 @@ namespace penetrator::blow_sequence
     settling = prm.get("Settling") == "damped" ? Settling::damped : Settling::full_dynamics;
     settling_damping_factor = prm.get_double("Settling damping factor");
     settling_damping_ratio = prm.get_double("Settling damping ratio");
+    settling_mass_scaling = prm.get_bool("Settling mass scaling");
     penetration_through_relandings = prm.get("Penetration phase") == "plastic re-landings";
     elastic_relanding_fraction = prm.get_double("Elastic re-landing fraction");
     rest_kinetic_energy_fraction = prm.get_double("Rest kinetic energy fraction");

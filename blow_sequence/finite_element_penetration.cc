@@ -125,9 +125,16 @@ namespace penetrator::blow_sequence
       const solver::LeastConvexCell<2> cell = solver::find_least_convex_cell(*soil, communicator);
       throw UnsoundMeshError(unsound_mesh_text(blow, cell, quality_floor, cause));
     };
+    bool inertia_scaled = false;
     const auto start_damped_settling = [&] {
       soil->set_local_damping(sequence.settling_damping_factor);
       contact->set_body_damping(settling_body_damping());
+      if (sequence.settling_mass_scaling)
+        {
+          soil->set_inertial_density_floor(parameters.soil.density);
+          contact->update_penalty();
+          inertia_scaled = true;
+        }
     };
     if (settling_only)
       start_damped_settling();
@@ -190,6 +197,11 @@ namespace penetrator::blow_sequence
 
     soil->set_local_damping(0.0);
     contact->set_body_damping(0.0);
+    if (inertia_scaled)
+      {
+        soil->set_inertial_density_floor(0.0);
+        contact->update_penalty();
+      }
     if (rules.penetrating())
       {
         phases.penetration_steps = steps;

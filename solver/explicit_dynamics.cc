@@ -171,7 +171,8 @@ namespace penetrator::solver
             const double mean = trace(stress) / 3.0;
             const double volumetric = mean_dilatation ? mean_volumetric_increment : volumetric_increment[q];
 
-            const double density = reference_density[point] * reference_volume[point] / volume[q];
+            const double density =
+                inertia_scale[c] * reference_density[point] * reference_volume[point] / volume[q];
             const double wave_speed = std::sqrt(p_wave_modulus / density);
             double point_viscous_pressure = 0.0, viscous_speed = 0.0;
             if (time_step > 0.0 && volumetric < 0.0)
@@ -414,6 +415,45 @@ namespace penetrator::solver
   double ExplicitDynamics<dim>::stable_time_step() const
   {
     return impl->stable_step;
+  }
+
+  template <int dim>
+  void ExplicitDynamics<dim>::set_inertial_density_floor(const double floor)
+  {
+    Implementation &m = *impl;
+    base::require_in_range(floor >= 0.0 && std::isfinite(floor), "the inertial density floor", floor, "kg/m^3",
+                           "[0, inf) kg/m^3");
+    const unsigned int n_points = Implementation::n_points;
+    for (unsigned int c = 0; c < m.cell_active_index.size(); ++c)
+      {
+        double cell_mass = 0.0, cell_volume = 0.0;
+        for (unsigned int q = 0; q < n_points; ++q)
+          {
+            cell_mass += m.reference_density[c * n_points + q] * m.reference_volume[c * n_points + q];
+            cell_volume += m.current_volume[c * n_points + q];
+          }
+        m.inertia_scale[c] = std::max(1.0, floor * cell_volume / cell_mass);
+      }
+    const std::vector<double> old_mass = m.mass;
+    m.compute_lumped_mass();
+    // Momentum kept: v and a = F / m both scale with m_old / m_new, the
+    // kinetic energy 1/2 v^{n+1/2} M v^{n+3/2} with them.
+    double kinetic_change = 0.0;
+    for (unsigned int i = 0; i < m.n_owned_dofs; ++i)
+      {
+        const double ratio = old_mass[i] / m.mass[i];
+        const double v = m.velocity.local_element(i);
+        const double old_kinetic = 0.5 * old_mass[i] * v * (v + m.previous_time_step * m.acceleration[i]);
+        m.velocity.local_element(i) = ratio * v;
+        m.acceleration[i] *= ratio;
+        kinetic_change += (ratio - 1.0) * old_kinetic;
+      }
+    m.velocity.update_ghost_values();
+    kinetic_change = Utilities::MPI::sum(kinetic_change, m.communicator);
+    m.energy.kinetic += kinetic_change;
+    m.energy.damping_work -= kinetic_change;
+    // The stable step of the new inertia, at the current state.
+    m.assemble_internal_forces(0.0, false);
   }
 
   template <int dim>

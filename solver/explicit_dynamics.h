@@ -157,6 +157,20 @@ namespace penetrator::solver
      */
     void set_local_damping(double factor);
 
+    /**
+     * Mass scaling for a search of static equilibrium (the damped settling):
+     * every cell whose current density is below @p floor (kg/m^3) moves with
+     * the inertia of @p floor instead, so that loosened soil does not shrink
+     * the stable step; 0 switches it off and restores the true masses. Only
+     * the inertia changes: gravity, the stress and the internal forces keep
+     * the true densities, so the static equilibrium is the same. Each
+     * node's momentum is kept across the change; the kinetic energy that
+     * changes with it is booked as EnergyBalance::damping_work. Collective;
+     * refuses a negative or NaN floor (std::invalid_argument). A checkpoint
+     * (save_state()) needs the floor off.
+     */
+    void set_inertial_density_floor(double floor);
+
     /// Stable time step of the current configuration (s), safety factor included.
     double stable_time_step() const;
     /**

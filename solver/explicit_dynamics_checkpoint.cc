@@ -204,6 +204,9 @@ namespace penetrator::solver
   void ExplicitDynamics<dim>::save_state(std::ostream &stream) const
   {
     const Implementation &m = *impl;
+    // load_state() rebuilds the true masses.
+    if (std::any_of(m.inertia_scale.begin(), m.inertia_scale.end(), [](const double s) { return s != 1.0; }))
+      throw std::logic_error("save_state: switch the inertial density floor off first");
     base::BinaryWriter out;
     out.string(state_signature());
 

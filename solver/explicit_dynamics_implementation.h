@@ -218,6 +218,8 @@ namespace penetrator::solver
     std::vector<double> spring_force, previous_spring_force;
     /// Local damping factor and, per owned dof, its force of the last step.
     double local_damping = 0.0;
+    /// set_inertial_density_floor()'s factor on each locally owned cell's inertia (1: the true mass).
+    std::vector<double> inertia_scale;
     std::vector<double> previous_damping_force;
     std::vector<char> constrained;
 

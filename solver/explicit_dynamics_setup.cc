@@ -157,6 +157,7 @@ namespace penetrator::solver
     force_scale = p_wave_modulus * std::pow(largest_volume, 2.0 / 3.0);
     internal_force_sum = std::make_unique<OrderIndependentSum>(partitioner, force_scale);
     reference_density.assign(reference_volume.size(), parameters.density);
+    inertia_scale.assign(cell_active_index.size(), 1.0);
     reference_position.update_ghost_values();
     compute_lumped_mass();
   }
@@ -166,16 +167,18 @@ namespace penetrator::solver
   {
     // Row-sum lumping of the consistent mass: positive on the axis too,
     // where nodal (Lobatto) quadrature would give zero in the axisymmetric case.
+    // With set_inertial_density_floor() each cell's mass is scaled by its inertia_scale.
     double largest_point_mass = 0.0;
     for (unsigned int p = 0; p < reference_volume.size(); ++p)
-      largest_point_mass = std::max(largest_point_mass, reference_density[p] * reference_volume[p]);
+      largest_point_mass =
+          std::max(largest_point_mass, inertia_scale[p / n_points] * reference_density[p] * reference_volume[p]);
     OrderIndependentSum lumped_mass(partitioner, Utilities::MPI::max(largest_point_mass, communicator));
     for (unsigned int c = 0; c < cell_active_index.size(); ++c)
       for (unsigned int q = 0; q < n_points; ++q)
         for (unsigned int v = 0; v < n_vertices; ++v)
           for (unsigned int d = 0; d < dim; ++d)
             lumped_mass.add(cell_dofs[(c * n_vertices + v) * dim + d],
-                            reference_density[c * n_points + q] * tables.value[q][v] *
+                            inertia_scale[c] * reference_density[c * n_points + q] * tables.value[q][v] *
                                 reference_volume[c * n_points + q]);
     lumped_mass.compress();
     lumped_mass.throw_if_lost("a lumped mass", communicator);
@@ -186,6 +189,8 @@ namespace penetrator::solver
   template <int dim>
   void ExplicitDynamics<dim>::Implementation::compute_gravity_force()
   {
+    if (std::any_of(inertia_scale.begin(), inertia_scale.end(), [](const double s) { return s != 1.0; }))
+      throw std::logic_error("compute_gravity_force: the masses carry an inertial density floor");
     // Gravity on the row-sum lumped mass is the consistent body force, so a
     // geostatic stress integrated with the same Gauss rule balances it exactly.
     for (const auto &dofs : node_dofs)

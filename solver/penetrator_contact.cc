@@ -116,6 +116,8 @@ namespace penetrator::solver
   template <int dim>
   void PenetratorContact<dim>::Implementation::update_penalty()
   {
+    // The engine's masses change with its inertial density floor.
+    masses = engine.owned_node_masses();
     const std::vector<double> steps =
         parameters.penalty_frequency == ContactParameters::PenaltyFrequency::node
             ? engine.owned_node_stable_time_steps()

@@ -201,8 +201,9 @@ namespace penetrator::solver
     PenetratorContact &operator=(const PenetratorContact &) = delete;
 
     /**
-     * Recomputes the penalty stiffnesses from the engine's current stable
-     * step (e.g. at the start of each blow). The springs' stored energy
+     * Takes the engine's current node masses (which its inertial density
+     * floor changes) and recomputes the penalty stiffnesses from them and
+     * the current stable steps (e.g. at the start of each blow). The springs' stored energy
      * changes with them without work (ContactEnergies::penalty_update_energy):
      * call it when the body is at rest.
      */

@@ -10,6 +10,7 @@ add_gtest(explicit_dynamics_parameters_test SOURCES explicit_dynamics_parameters
   DEPENDS solver GTest::gtest_main LABELS unit)
 add_gtest(time_step_and_bulk_viscosity_test SOURCES time_step_and_bulk_viscosity_test.cc DEPENDS solver solver_test_main LABELS unit)
 add_gtest(node_stable_step_test SOURCES node_stable_step_test.cc DEPENDS solver solver_test_main LABELS unit MPI_RANKS 2)
+add_gtest(inertial_density_floor_test SOURCES inertial_density_floor_test.cc DEPENDS solver solver_test_main LABELS unit)
 add_gtest(nodal_force_callback_test SOURCES nodal_force_callback_test.cc DEPENDS solver solver_test_main LABELS unit)
 add_gtest(circular_punch_limit_load_test SOURCES circular_punch_limit_load_test.cc DEPENDS solver solver_test_main
   LABELS integration TIMEOUT 600)
