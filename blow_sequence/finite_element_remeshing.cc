@@ -177,12 +177,13 @@ namespace penetrator::blow_sequence
           // the next blow, it rattles against the nose) nor inside it (a spring
           // loaded without work). A tenth of the near-axis size (0.4 mm in the
           // coarse case) covers the moves measured there, up to 0.27 mm. A
-          // vertex inside it goes onto it whatever the old contact, up to a
-          // quarter of that size (0.5 mm in the reference case, where chords
-          // across the shoulder cut 0.2 to 0.4 mm in).
+          // vertex inside it goes onto it whatever the old contact, up to half
+          // that size (1 mm in the reference case, where chords across the
+          // shoulder cut 0.2 to 0.6 mm in); a cell the move turned inside out
+          // makes the new engine refuse the mesh.
           const geometry::ContactBoundarySnap snap = geometry::snap_contact_boundary_to_penetrator(
               mesh, outline, *m.surface, m.contact->tip_height(), 0.1 * m.parameters.mesh.size_near_axis,
-              0.25 * m.parameters.mesh.size_near_axis);
+              0.5 * m.parameters.mesh.size_near_axis);
           record.contact_vertices_moved = snap.vertices_moved;
           record.largest_contact_move = snap.largest_move;
           triangulation = std::make_unique<dealii::parallel::distributed::Triangulation<2>>(m.communicator);
