@@ -39,8 +39,12 @@ namespace penetrator::blow_sequence
     bool run_finite_element_model = true;
     Settling settling = Settling::damped;
     double settling_damping_factor = 0.8; ///< Cundall's factor on the soil, in [0, 1)
-    /// In a damped settling, soil looser than Soil/Density moves with that density's inertia.
-    bool settling_mass_scaling = true;
+    /**
+     * In a damped settling, soil looser than Soil/Density moves with that
+     * density's inertia. Off by default: with it, 1 and 2 ranks part after a
+     * remesh (measured on the coarse case, not yet understood).
+     */
+    bool settling_mass_scaling = false;
     double settling_damping_ratio = 0.5;  ///< the penetrator's damper over critical, (0, inf)
     /// Whether the penetration goes on through the re-landings that still yield the soil (false: first stop).
     bool penetration_through_relandings = false;

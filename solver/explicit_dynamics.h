@@ -312,7 +312,7 @@ namespace penetrator::solver
      * version, sizes and a checksum): displacements, velocities,
      * accelerations, the previous step's forces, the geostatic support
      * forces, the quadrature points' states, positions, volumes and reference densities, time, step
-     * count, previous and stable time step, the energies with their parts not
+     * count, previous and stable time step and each cell's stable step, the energies with their parts not
      * yet summed over the ranks, the elastic-energy reference, the drive's
      * reaction and the output series written so far. Not collective: every
      * rank writes its own stream, e.g. engine_rank_R.bin of a checkpoint

@@ -38,7 +38,7 @@ namespace penetrator::solver
     using namespace dealii;
 
     const std::string engine_state_kind = "penetrator explicit engine state";
-    constexpr std::uint32_t engine_state_version = 4;
+    constexpr std::uint32_t engine_state_version = 5;
 
     // save_state() writes these structs field by field: a field added to them must be saved there too.
     static_assert(sizeof(materials::MaterialPointState) == 9 * sizeof(double),
@@ -229,7 +229,7 @@ namespace penetrator::solver
     for (const std::vector<double> *vector :
          {&m.acceleration, &m.support_force, &m.previous_internal_force, &m.previous_external_force,
           &m.held_load, &m.spring_force, &m.previous_spring_force, &m.previous_damping_force,
-          &m.viscous_pressure})
+          &m.viscous_pressure, &m.cell_critical_step})
       out.array(vector->data(), vector->size());
 
     std::vector<double> stresses, plastic_strains;
@@ -308,7 +308,7 @@ namespace penetrator::solver
         for (std::vector<double> *vector :
              {&m.acceleration, &m.support_force, &m.previous_internal_force, &m.previous_external_force,
               &m.held_load, &m.spring_force, &m.previous_spring_force, &m.previous_damping_force,
-              &m.viscous_pressure})
+              &m.viscous_pressure, &m.cell_critical_step})
           in.array(vector->data(), vector->size());
 
         const std::size_t n_points = m.states.size();

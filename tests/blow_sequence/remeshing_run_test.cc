@@ -54,9 +54,11 @@ namespace
   const std::string two_ranks = std::string(MPIEXEC_EXECUTABLE) + " -np 2";
   // The settings of the issue-14 measurements: penetration through the
   // plastic re-landings, no remesh on the stable step, no quality floor
-  // within a blow.
+  // within a blow, the penalty from the mesh's step, no settling mass scaling.
   const std::string as_measured =
-      "subsection Blow sequence\nset Penetration phase = plastic re-landings\nend\n"
+      "subsection Blow sequence\nset Penetration phase = plastic re-landings\n"
+      "set Settling mass scaling = false\nend\n"
+      "subsection Contact\nset Penalty frequency = mesh\nend\n"
       "subsection Remeshing\nset Minimum stable step fraction = 0\n"
       "set Quality floor within a blow = 0\nend\n";
 

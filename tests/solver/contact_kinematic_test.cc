@@ -103,13 +103,16 @@ namespace
    * size under the nose, a global stable step set by the worst of them, as
    * after a remesh or on a distorted fixed mesh.
    */
-  ImpactFigures distorted_mesh_impact(const ContactParameters::Method method)
+  ImpactFigures distorted_mesh_impact(const ContactParameters::Method method,
+                                      const ContactParameters::PenaltyFrequency frequency =
+                                          ContactParameters::PenaltyFrequency::node)
   {
     Triangulation<2> mesh;
     geometry::create_triangulation(impact::soil_mesh(), mesh);
     GridTools::distort_random(0.35, mesh, true, 23);
     ContactParameters parameters;
     parameters.method = method;
+    parameters.penalty_frequency = frequency;
     impact::Setup setup(mesh, MPI_COMM_SELF, 2.0, std::nullopt, parameters);
     ImpactFigures figures;
     const double start = setup.contact.tip_height();
@@ -124,7 +127,10 @@ namespace
     figures.depth = start - setup.contact.tip_height();
     figures.steps = setup.engine.step_number();
     std::printf("%s: %u steps, depth %.3f mm, peak force %.1f N, residual %.3e J (%.2e of the input)\n",
-                method == ContactParameters::Method::kinematic ? "kinematic" : "penalty", figures.steps,
+                method == ContactParameters::Method::kinematic ? "kinematic"
+                : frequency == ContactParameters::PenaltyFrequency::node ? "penalty, each node's frequency"
+                                                                         : "penalty, the mesh's frequency",
+                figures.steps,
                 figures.depth * 1e3, figures.peak_force, figures.residual, figures.residual / figures.input);
     return figures;
   }
@@ -136,8 +142,10 @@ namespace
 // resistance, not the contact's numerics, should set it; the distortion
 // itself stiffens the discrete soil: measured +9 %). Measured, kinematic:
 // residual 3e-7 of the input, peak 88.9 N against 81.5 N. The penalty on this
-// mesh is run too and must break at least one of the bounds, so the test
-// keeps its power (measured: residual 3.6e-3 of the input, peak 129.5 N).
+// mesh with the whole mesh's frequency is run too and must break at least
+// one of the bounds, so the test keeps its power (measured: residual 3.6e-3
+// of the input, peak 129.5 N); with each node's own frequency (the default)
+// it keeps both.
 TEST(KinematicContact, DistortedMeshImpactDoesNotChatter)
 {
   Triangulation<2> regular_mesh;
@@ -159,6 +167,12 @@ TEST(KinematicContact, DistortedMeshImpactDoesNotChatter)
   const ImpactFigures kinematic = distorted_mesh_impact(ContactParameters::Method::kinematic);
   EXPECT_LT(std::abs(kinematic.residual), 1e-3 * kinematic.input);
   EXPECT_NEAR(kinematic.peak_force, regular_peak, 0.15 * regular_peak);
-  const ImpactFigures penalty = distorted_mesh_impact(ContactParameters::Method::penalty);
-  EXPECT_FALSE(sound(penalty)) << "the penalty no longer chatters on this mesh: the test has lost its power";
+  // The penalty with the whole mesh's frequency (the rule before each
+  // node's) chatters here, so the bounds have their power; with each node's
+  // own frequency it no longer does.
+  const ImpactFigures mesh_penalty =
+      distorted_mesh_impact(ContactParameters::Method::penalty, ContactParameters::PenaltyFrequency::mesh);
+  EXPECT_FALSE(sound(mesh_penalty)) << "the mesh-frequency penalty no longer chatters: the test has lost its power";
+  const ImpactFigures node_penalty = distorted_mesh_impact(ContactParameters::Method::penalty);
+  EXPECT_TRUE(sound(node_penalty));
 }
