@@ -41,7 +41,7 @@ namespace penetrator::blow_sequence
                       "of a blow's steps are its settling). Gravity and the stresses keep the true "
                       "densities, so the rest state is the same. Damped settling only. Off by default "
                       "for now: with it, runs on 1 and 2 ranks part after a remesh (measured, not yet "
-                      "understood); it makes the reference run 3.5 times faster.");
+                      "understood); it runs the reference case in 481 s instead of 940 s.");
     prm.declare_entry("Settling damping ratio", base::default_value_text(defaults.settling_damping_ratio),
                       Double(),
                       "The penetrator's damper in a damped settling over the critical damping of the "
