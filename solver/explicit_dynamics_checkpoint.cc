@@ -205,7 +205,7 @@ namespace penetrator::solver
   {
     const Implementation &m = *impl;
     // load_state() rebuilds the true masses.
-    if (std::any_of(m.inertia_scale.begin(), m.inertia_scale.end(), [](const double s) { return s != 1.0; }))
+    if (m.inertia_is_scaled())
       throw std::logic_error("save_state: switch the inertial density floor off first");
     base::BinaryWriter out;
     out.string(state_signature());

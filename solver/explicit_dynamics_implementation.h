@@ -9,6 +9,7 @@
 #include "solver/explicit_dynamics.h"
 #include "solver/order_independent_sum.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <deal.II/base/data_out_base.h>
@@ -220,6 +221,11 @@ namespace penetrator::solver
     double local_damping = 0.0;
     /// set_inertial_density_floor()'s factor on each locally owned cell's inertia (1: the true mass).
     std::vector<double> inertia_scale;
+    /// Whether some cell's mass carries the inertial density floor (not the true mass).
+    bool inertia_is_scaled() const
+    {
+      return std::any_of(inertia_scale.begin(), inertia_scale.end(), [](const double s) { return s != 1.0; });
+    }
     std::vector<double> previous_damping_force;
     std::vector<char> constrained;
 

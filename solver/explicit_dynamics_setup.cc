@@ -189,7 +189,7 @@ namespace penetrator::solver
   template <int dim>
   void ExplicitDynamics<dim>::Implementation::compute_gravity_force()
   {
-    if (std::any_of(inertia_scale.begin(), inertia_scale.end(), [](const double s) { return s != 1.0; }))
+    if (inertia_is_scaled())
       throw std::logic_error("compute_gravity_force: the masses carry an inertial density floor");
     // Gravity on the row-sum lumped mass is the consistent body force, so a
     // geostatic stress integrated with the same Gauss rule balances it exactly.

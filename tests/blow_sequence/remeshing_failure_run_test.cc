@@ -20,6 +20,7 @@
 namespace
 {
   using penetrator::testing::read;
+  using penetrator::testing::expect_same_fields;
   using penetrator::testing::read_table;
   using penetrator::testing::RunResult;
   using penetrator::testing::Table;
@@ -104,9 +105,7 @@ namespace
     const Table without_remeshing = read_table(scratch / "fixed" / "depth_vs_impact.csv");
     ASSERT_EQ(with_refusals.rows.size(), 6U);
     ASSERT_EQ(without_remeshing.rows.size(), 6U);
-    for (unsigned int blow = 0; blow < 6; ++blow)
-      for (const char *column : {"depth_m", "increment_m", "peak_force_N", "energy_residual_J"})
-        EXPECT_EQ(with_refusals.text[blow].at(column), without_remeshing.text[blow].at(column))
-            << "blow " << blow << ", " << column;
+    expect_same_fields(with_refusals, without_remeshing,
+                       {"depth_m", "increment_m", "peak_force_N", "energy_residual_J"});
   }
 } // namespace

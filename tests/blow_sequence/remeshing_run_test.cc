@@ -44,6 +44,7 @@ namespace
 {
   namespace fs = std::filesystem;
   using penetrator::testing::read;
+  using penetrator::testing::expect_same_fields;
   using penetrator::testing::read_table;
   using penetrator::testing::RunResult;
   using penetrator::testing::Table;
@@ -323,15 +324,10 @@ namespace
     const Table parallel = read_table(scratch / "two_ranks" / "depth_vs_impact.csv");
     ASSERT_EQ(serial.rows.size(), 4u);
     ASSERT_EQ(parallel.rows.size(), 4u);
+    expect_same_fields(serial, parallel, {"depth_m", "increment_m", "peak_force_N", "steps"});
     for (unsigned int blow = 0; blow < 4; ++blow)
-      {
-        for (const char *column : {"depth_m", "increment_m", "peak_force_N", "steps"})
-          EXPECT_EQ(serial.text[blow].at(column), parallel.text[blow].at(column))
-              << "blow " << blow << ", " << column;
-        EXPECT_NEAR(serial.rows[blow].at("energy_residual_J"), parallel.rows[blow].at("energy_residual_J"),
-                    1e-12)
-            << "blow " << blow;
-      }
+      EXPECT_NEAR(serial.rows[blow].at("energy_residual_J"), parallel.rows[blow].at("energy_residual_J"), 1e-12)
+          << "blow " << blow;
     EXPECT_EQ(read(scratch / "one_rank" / "comparison.csv"), read(scratch / "two_ranks" / "comparison.csv"));
   }
 } // namespace

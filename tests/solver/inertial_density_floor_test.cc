@@ -70,14 +70,31 @@ namespace
     engine.start_from_carried_state(previous, carried);
   }
 
+  /// The block's mesh, made before the engines on it.
+  struct BlockMesh
+  {
+    BlockMesh() { make_block(mesh); }
+    Triangulation<2> mesh;
+  };
+
+  /// The block at uniform density, and an engine started from it with the corner at @p corner_density.
+  struct CornerBlock : BlockMesh
+  {
+    explicit CornerBlock(const double corner_density)
+        : uniform(mesh, block_parameters(), support::elastic_soil())
+        , engine(mesh, block_parameters(), support::elastic_soil())
+    {
+      start_with_corner_density(engine, uniform, corner_density);
+    }
+    const ExplicitDynamics<2> uniform;
+    ExplicitDynamics<2> engine;
+  };
+
   /// Axial displacement of the top outer corner after a damped settling under gravity.
   double settled_corner(const double corner_density, const double inertial_floor)
   {
-    Triangulation<2> mesh;
-    make_block(mesh);
-    const ExplicitDynamics<2> previous(mesh, block_parameters(), support::elastic_soil());
-    ExplicitDynamics<2> engine(mesh, block_parameters(), support::elastic_soil());
-    start_with_corner_density(engine, previous, corner_density);
+    CornerBlock block(corner_density);
+    ExplicitDynamics<2> &engine = block.engine;
     engine.set_local_damping(0.8);
     engine.set_inertial_density_floor(inertial_floor);
     while (engine.time() < 0.05) // some 40 periods of the block's first mode
@@ -88,11 +105,9 @@ namespace
 
 TEST(InertialDensityFloor, TheLoosenedCellsTakeTheIntactStep)
 {
-  Triangulation<2> mesh;
-  make_block(mesh);
-  const ExplicitDynamics<2> uniform(mesh, block_parameters(), support::elastic_soil());
-  ExplicitDynamics<2> engine(mesh, block_parameters(), support::elastic_soil());
-  start_with_corner_density(engine, uniform, loose_density);
+  CornerBlock block(loose_density);
+  const ExplicitDynamics<2> &uniform = block.uniform;
+  ExplicitDynamics<2> &engine = block.engine;
   const double loose_step = engine.stable_time_step();
   EXPECT_LT(loose_step, 0.5 * uniform.stable_time_step()) << "the loose corner sets the step";
   engine.set_inertial_density_floor(support::density);
@@ -115,11 +130,8 @@ TEST(InertialDensityFloor, TheRestStateIsTheTrueDensities)
 
 TEST(InertialDensityFloor, SwitchingInMotionKeepsTheAudit)
 {
-  Triangulation<2> mesh;
-  make_block(mesh);
-  const ExplicitDynamics<2> previous(mesh, block_parameters(), support::elastic_soil());
-  ExplicitDynamics<2> engine(mesh, block_parameters(), support::elastic_soil());
-  start_with_corner_density(engine, previous, loose_density);
+  CornerBlock block(loose_density);
+  ExplicitDynamics<2> &engine = block.engine;
   // Falling under its weight, undamped: in motion when the floor comes on.
   for (unsigned int step = 0; step < 200; ++step)
     engine.advance();

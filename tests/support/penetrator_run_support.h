@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <initializer_list>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -40,6 +41,18 @@ namespace penetrator::testing
     std::vector<std::map<std::string, double>> rows;
     std::vector<std::map<std::string, std::string>> text;
   };
+
+  /**
+   * Two tables of the same rows write @p columns alike in every row, to the
+   * last digit written (e.g. two runs' depth_vs_impact.csv, row N blow N).
+   */
+  inline void expect_same_fields(const Table &a, const Table &b, std::initializer_list<const char *> columns)
+  {
+    ASSERT_EQ(a.text.size(), b.text.size());
+    for (std::size_t row = 0; row < a.text.size(); ++row)
+      for (const char *column : columns)
+        EXPECT_EQ(a.text[row].at(column), b.text[row].at(column)) << "row " << row << ", " << column;
+  }
 
   inline Table read_table(const fs::path &path)
   {
