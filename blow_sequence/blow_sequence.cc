@@ -125,13 +125,15 @@ namespace penetrator::blow_sequence
         log << "Finite-element model resumed from " << resume->directory.string() << " (after blow "
             << records.back().blow
             << (progress.stage == CheckpointStage::after_remesh ? " and its remesh" : "") << "; "
-            << model->n_cells() << " soil cells, " << n_ranks << " MPI rank(s))" << std::endl;
+            << geometry::geometry_name(parameters.soil_domain.geometry) << ", " << model->n_cells()
+            << " soil cells, " << n_ranks << " MPI rank(s))" << std::endl;
       }
     else
       {
         model = std::make_unique<FiniteElementPenetration>(parameters, communicator);
-        log << "Finite-element model (axisymmetric, explicit dynamics, " << model->n_cells()
-            << " soil cells, " << n_ranks << " MPI rank(s))" << std::endl;
+        log << "Finite-element model (" << geometry::geometry_name(parameters.soil_domain.geometry)
+            << ", explicit dynamics, " << model->n_cells() << " soil cells, " << n_ranks << " MPI rank(s))"
+            << std::endl;
         log << "  the guide rod (radius " << parameters.soil_domain.guide_rod_radius * 1e3
             << " mm) hides the lowest " << nose_height_hidden_by_guide_rod(parameters) * 1e3
             << " mm of the nose from the soil" << std::endl;

@@ -18,24 +18,28 @@ namespace penetrator::blow_sequence
 
     const std::string model_file_name = "soil_model.bin";
     const std::string model_kind = "penetrator soil model";
-    constexpr std::uint32_t model_version = 1;
+    /// 2: the mesh's dimension comes first (Soil domain/Geometry).
+    constexpr std::uint32_t model_version = 2;
 
     /// What rank 0 saves for every rank: the coarse mesh, the far field's offset, the output series.
+    template <int dim>
     struct SharedModelState
     {
-      geometry::SoilMesh<2> mesh;
+      geometry::SoilMesh<dim> mesh;
       double bottom_displacement_offset = 0.0;
       std::vector<std::pair<double, std::string>> penetrator_frames;
       std::vector<std::pair<double, solver::PlasticZone>> plastic_zone_rows;
     };
 
-    std::string encode(const SharedModelState &state)
+    template <int dim>
+    std::string encode(const SharedModelState<dim> &state)
     {
       base::BinaryWriter out;
-      const geometry::SoilMesh<2> &mesh = state.mesh;
+      out.value<std::uint32_t>(dim);
+      const geometry::SoilMesh<dim> &mesh = state.mesh;
       out.value<std::uint64_t>(mesh.vertices.size());
-      for (const dealii::Point<2> &vertex : mesh.vertices)
-        for (unsigned int d = 0; d < 2; ++d)
+      for (const dealii::Point<dim> &vertex : mesh.vertices)
+        for (unsigned int d = 0; d < dim; ++d)
           out.value(vertex[d]);
       out.value<std::uint64_t>(mesh.cells.size());
       for (const auto &cell : mesh.cells)
@@ -61,14 +65,19 @@ namespace penetrator::blow_sequence
       return out.bytes();
     }
 
-    SharedModelState decode(const std::string &bytes)
+    template <int dim>
+    SharedModelState<dim> decode(const std::string &bytes)
     {
       base::BinaryReader in(bytes, "the " + model_kind);
-      SharedModelState state;
-      geometry::SoilMesh<2> &mesh = state.mesh;
+      if (const auto saved_dim = in.value<std::uint32_t>(); saved_dim != dim)
+        throw std::invalid_argument("the " + model_kind + " is of a " + std::to_string(saved_dim) +
+                                    "-dimensional mesh, this run's Soil domain/Geometry makes a " +
+                                    std::to_string(dim) + "-dimensional one");
+      SharedModelState<dim> state;
+      geometry::SoilMesh<dim> &mesh = state.mesh;
       mesh.vertices.resize(in.value<std::uint64_t>());
-      for (dealii::Point<2> &vertex : mesh.vertices)
-        for (unsigned int d = 0; d < 2; ++d)
+      for (dealii::Point<dim> &vertex : mesh.vertices)
+        for (unsigned int d = 0; d < dim; ++d)
           vertex[d] = in.value<double>();
       mesh.cells.resize(in.value<std::uint64_t>());
       for (auto &cell : mesh.cells)
@@ -106,16 +115,17 @@ namespace penetrator::blow_sequence
     }
 
     /// Every rank reads the shared file; the first failure, on any rank, is thrown on all.
-    SharedModelState read_shared_state(const fs::path &checkpoint, MPI_Comm communicator)
+    template <int dim>
+    SharedModelState<dim> read_shared_state(const fs::path &checkpoint, MPI_Comm communicator)
     {
-      SharedModelState state;
+      SharedModelState<dim> state;
       std::string failure;
       try
         {
           std::ifstream in(checkpoint / model_file_name, std::ios::binary);
           if (!in)
             throw std::invalid_argument("cannot open " + (checkpoint / model_file_name).string());
-          state = decode(base::read_record(in, model_kind, model_version));
+          state = decode<dim>(base::read_record(in, model_kind, model_version));
         }
       catch (const std::exception &error)
         {
@@ -130,55 +140,73 @@ namespace penetrator::blow_sequence
       return checkpoint /
              base::rank_file_name("soil", dealii::Utilities::MPI::this_mpi_process(communicator));
     }
+
+    /// The model of @p checkpoint, made again on the saved mesh.
+    template <int dim>
+    std::unique_ptr<PenetrationModel<dim>> resumed_model(const RunParameters &parameters,
+                                                         MPI_Comm communicator, const fs::path &checkpoint)
+    {
+      SharedModelState<dim> shared = read_shared_state<dim>(checkpoint, communicator);
+      auto m = std::make_unique<PenetrationModel<dim>>(parameters, communicator, std::move(shared.mesh));
+      m->bottom_displacement_offset = shared.bottom_displacement_offset;
+      m->penetrator_output->continue_series(std::move(shared.penetrator_frames));
+      m->plastic_zone_table->continue_table(std::move(shared.plastic_zone_rows));
+
+      std::ifstream in(rank_file(checkpoint, communicator), std::ios::binary);
+      const std::string failure =
+          in ? std::string() : "cannot open " + rank_file(checkpoint, communicator).string();
+      throw_if_resume_failed(failure, checkpoint, communicator);
+      // Both loads are collective and refuse on every rank alike.
+      m->soil->load_state(in);
+      m->contact->load_state(in);
+      return m;
+    }
+
+    template <int dim>
+    void save_model(const PenetrationModel<dim> &m, const fs::path &checkpoint)
+    {
+      std::string failure;
+      try
+        {
+          if (dealii::Utilities::MPI::this_mpi_process(m.communicator) == 0)
+            {
+              SharedModelState<dim> shared;
+              shared.mesh = m.soil_mesh;
+              shared.bottom_displacement_offset = m.bottom_displacement_offset;
+              shared.penetrator_frames = m.penetrator_output->written_frames();
+              shared.plastic_zone_rows = m.plastic_zone_table->written_rows();
+              std::ofstream out(checkpoint / model_file_name, std::ios::binary);
+              base::write_record(out, model_kind, model_version, encode(shared));
+              if (!out.flush())
+                throw std::runtime_error("cannot write " + (checkpoint / model_file_name).string());
+            }
+          std::ofstream out(rank_file(checkpoint, m.communicator), std::ios::binary);
+          m.soil->save_state(out);
+          m.contact->save_state(out);
+          if (!out.flush())
+            throw std::runtime_error("cannot write " + rank_file(checkpoint, m.communicator).string());
+        }
+      catch (const std::exception &error)
+        {
+          failure = error.what();
+        }
+      if (const auto failed = base::first_failed_rank(failure, m.communicator))
+        throw std::runtime_error("writing the checkpoint failed: " + failed->second);
+    }
   } // namespace
 
   FiniteElementPenetration::FiniteElementPenetration(const RunParameters &parameters, MPI_Comm communicator,
                                                      const fs::path &checkpoint)
+      : impl(std::make_unique<Implementation>())
   {
-    SharedModelState shared = read_shared_state(checkpoint, communicator);
-    impl = std::make_unique<Implementation>(parameters, communicator, std::move(shared.mesh));
-    impl->bottom_displacement_offset = shared.bottom_displacement_offset;
-    impl->penetrator_output->continue_series(std::move(shared.penetrator_frames));
-    impl->plastic_zone_table->continue_table(std::move(shared.plastic_zone_rows));
-
-    std::ifstream in(rank_file(checkpoint, communicator), std::ios::binary);
-    const std::string failure =
-        in ? std::string() : "cannot open " + rank_file(checkpoint, communicator).string();
-    throw_if_resume_failed(failure, checkpoint, communicator);
-    // Both loads are collective and refuse on every rank alike.
-    impl->soil->load_state(in);
-    impl->contact->load_state(in);
+    if (parameters.soil_domain.geometry == geometry::SoilDomain::Geometry::axisymmetric)
+      impl->model = resumed_model<2>(parameters, communicator, checkpoint);
+    else
+      impl->model = resumed_model<3>(parameters, communicator, checkpoint);
   }
 
   void FiniteElementPenetration::save_checkpoint(const fs::path &checkpoint) const
   {
-    const Implementation &m = *impl;
-    std::string failure;
-    try
-      {
-        if (dealii::Utilities::MPI::this_mpi_process(m.communicator) == 0)
-          {
-            SharedModelState shared;
-            shared.mesh = m.soil_mesh;
-            shared.bottom_displacement_offset = m.bottom_displacement_offset;
-            shared.penetrator_frames = m.penetrator_output->written_frames();
-            shared.plastic_zone_rows = m.plastic_zone_table->written_rows();
-            std::ofstream out(checkpoint / model_file_name, std::ios::binary);
-            base::write_record(out, model_kind, model_version, encode(shared));
-            if (!out.flush())
-              throw std::runtime_error("cannot write " + (checkpoint / model_file_name).string());
-          }
-        std::ofstream out(rank_file(checkpoint, m.communicator), std::ios::binary);
-        m.soil->save_state(out);
-        m.contact->save_state(out);
-        if (!out.flush())
-          throw std::runtime_error("cannot write " + rank_file(checkpoint, m.communicator).string());
-      }
-    catch (const std::exception &error)
-      {
-        failure = error.what();
-      }
-    if (const auto failed = base::first_failed_rank(failure, m.communicator))
-      throw std::runtime_error("writing the checkpoint failed: " + failed->second);
+    impl->visit([&](const auto &m) { save_model(m, checkpoint); });
   }
 } // namespace penetrator::blow_sequence

@@ -20,12 +20,32 @@
 
 namespace penetrator::blow_sequence
 {
-  FiniteElementPenetration::Implementation::Implementation(const RunParameters &run, MPI_Comm comm,
-                                                           geometry::SoilMesh<2> mesh)
+  namespace
+  {
+    /// The soil mesh of Soil domain and Mesh in @p dim dimensions, made on rank 0.
+    template <int dim>
+    geometry::SoilMesh<dim> initial_soil_mesh(const RunParameters &parameters, MPI_Comm communicator)
+    {
+      return geometry::generate_on_root_and_broadcast<dim>(
+          [&] {
+            if constexpr (dim == 2)
+              return geometry::mesh_axisymmetric_soil(parameters.soil_domain, parameters.mesh,
+                                                      parameters.penetrator.shell_radius);
+            else
+              return geometry::mesh_quarter_cylinder_soil(parameters.soil_domain, parameters.mesh,
+                                                          parameters.penetrator.shell_radius);
+          },
+          communicator);
+    }
+  } // namespace
+
+  template <int dim>
+  PenetrationModel<dim>::PenetrationModel(const RunParameters &run, MPI_Comm comm,
+                                          geometry::SoilMesh<dim> mesh)
       : parameters(run)
       , communicator(comm)
       , soil_mesh(std::move(mesh))
-      , triangulation(std::make_unique<dealii::parallel::distributed::Triangulation<2>>(comm))
+      , triangulation(std::make_unique<dealii::parallel::distributed::Triangulation<dim>>(comm))
       , weight_gravity(run.impacts.include_weight ? run.gravity : 0.0)
   {
     const double shell_radius = parameters.penetrator.shell_radius;
@@ -33,82 +53,101 @@ namespace penetrator::blow_sequence
 
     const geometry::PenetratorShape shape(shell_radius, parameters.penetrator.caliber_radius_head,
                                           parameters.penetrator.total_length);
-    penetrator_mesh = geometry::mesh_penetrator_meridian(shape, parameters.mesh.penetrator_surface_size);
-    surface = std::make_unique<geometry::RigidSurface<2>>(penetrator_mesh);
-    penetrator_output = std::make_unique<solver::PenetratorSurfaceOutput<2>>(penetrator_mesh, communicator);
+    const double surface_size = parameters.mesh.penetrator_surface_size;
+    geometry::PenetratorBoundaryMesh<2> meridian = geometry::mesh_penetrator_meridian(shape, surface_size);
+    if constexpr (dim == 2)
+      penetrator_output = std::make_unique<solver::PenetratorSurfaceOutput<2>>(meridian, communicator);
+    else
+      penetrator_output = std::make_unique<solver::PenetratorSurfaceOutput<3>>(
+          geometry::mesh_penetrator_surface(shape, surface_size), communicator);
+    surface = std::make_unique<Surface>(std::move(meridian));
     plastic_zone_table = std::make_unique<solver::PlasticZoneTable>(
         (std::filesystem::path(parameters.output.directory) / "plastic_zone_solver.csv").string(),
         communicator);
 
-    soil = std::make_unique<solver::ExplicitDynamics<2>>(*triangulation, parameters.engine,
-                                                         parameters.soil.mohr_coulomb);
+    soil = std::make_unique<solver::ExplicitDynamics<dim>>(*triangulation, parameters.engine,
+                                                           parameters.soil.mohr_coulomb);
     const double k0 = 1.0 - std::sin(parameters.soil.mohr_coulomb.friction_angle);
     soil->set_geostatic_stress(k0);
     fresh_mesh_stable_time_step = soil->stable_time_step();
 
-    solver::RigidBodyState<2> start;
-    start.position[1] = -parameters.impacts.initial_embedment;
+    solver::RigidBodyState<dim> start;
+    start.position[dim - 1] = -parameters.impacts.initial_embedment;
     contact = make_contact(start, parameters.contact.initial_penetration_tolerance);
   }
 
   namespace
   {
-    std::string unsound_mesh_text(const unsigned int blow, const solver::LeastConvexCell<2> &cell,
+    template <int dim>
+    std::string unsound_mesh_text(const unsigned int blow, const solver::LeastConvexCell<dim> &cell,
                                   const double floor, const std::string &cause)
     {
       std::ostringstream text;
-      text << "blow " << blow << ": " << cause << "; the least convex cell, at r = " << cell.centre[0] * 1e3
-           << " mm, z = " << cell.centre[1] * 1e3 << " mm, has a scaled Jacobian of " << cell.scaled_jacobian
-           << " (the floor within a blow is " << floor << ")";
+      text << "blow " << blow << ": " << cause << "; the least convex cell, at ";
+      if constexpr (dim == 2)
+        text << "r = " << cell.centre[0] * 1e3 << " mm, z = " << cell.centre[1] * 1e3 << " mm";
+      else
+        text << "x = " << cell.centre[0] * 1e3 << " mm, y = " << cell.centre[1] * 1e3
+             << " mm, z = " << cell.centre[2] * 1e3 << " mm";
+      text << ", has a scaled Jacobian of " << cell.scaled_jacobian << " (the floor within a blow is "
+           << floor << ")";
       return text.str();
     }
   } // namespace
 
-  std::unique_ptr<solver::PenetratorContact<2>>
-  FiniteElementPenetration::Implementation::make_contact(const solver::RigidBodyState<2> &state,
-                                                         const double penetration_tolerance)
+  template <int dim>
+  std::unique_ptr<solver::PenetratorContact<dim>>
+  PenetrationModel<dim>::make_contact(const solver::RigidBodyState<dim> &state,
+                                      const double penetration_tolerance)
   {
     solver::ContactParameters contact_parameters = parameters.contact;
     contact_parameters.initial_penetration_tolerance = penetration_tolerance;
-    solver::RigidBody<2> body;
-    body.mass = parameters.penetrator.mass;
+    solver::RigidBody<dim> body;
+    body.mass = whole_body_share * parameters.penetrator.mass;
     body.gravity = weight_gravity;
-    return std::make_unique<solver::PenetratorContact<2>>(
+    return std::make_unique<solver::PenetratorContact<dim>>(
         *soil, communicator, *surface, parameters.soil_domain.guide_rod_radius, contact_parameters,
         parameters.soil.interface_friction_angle, parameters.engine.cfl_safety_factor, body, state);
   }
 
-  double FiniteElementPenetration::Implementation::settling_body_damping() const
+  template <int dim>
+  double PenetrationModel<dim>::settling_body_damping() const
   {
-    return blow_sequence::settling_body_damping(parameters, -contact->tip_height());
+    // Critical damping 2 sqrt(k M): the domain's stiffness and mass are both its share of the whole's.
+    return whole_body_share * blow_sequence::settling_body_damping(parameters, tip_depth());
   }
 
-  double FiniteElementPenetration::Implementation::kinetic_energy() const
+  template <int dim>
+  double PenetrationModel<dim>::kinetic_energy() const
   {
     return soil->energy_balance().kinetic + contact->energies().body_kinetic;
   }
 
-  EnergyTotals FiniteElementPenetration::Implementation::energy_totals() const
+  template <int dim>
+  EnergyTotals PenetrationModel<dim>::energy_totals() const
   {
     const solver::ContactEnergies c = contact->energies();
     EnergyTotals e;
     e.terms = solver::penetration_energy_terms(soil->energy_balance(), c);
     e.rod_work = c.rod_work_on_soil;
-    e.bottom_displacement =
-        bottom_displacement_offset + soil->mean_boundary_displacement(geometry::soil_boundary_id::bottom, 1);
+    e.bottom_displacement = bottom_displacement_offset +
+                            soil->mean_boundary_displacement(geometry::soil_boundary_id::bottom, dim - 1);
     return e;
   }
 
-  BlowRecord FiniteElementPenetration::Implementation::run_until_rest(
-      const unsigned int blow, const EnergyTotals &before, const std::function<void(double)> &frame_writer,
-      const bool settling_only)
+  template <int dim>
+  BlowRecord PenetrationModel<dim>::run_until_rest(const unsigned int blow, const EnergyTotals &before,
+                                                   const std::function<void(double)> &frame_writer,
+                                                   const bool settling_only)
   {
     const auto &sequence = parameters.blow_sequence;
     const double start_depth = -contact->tip_height();
     const double start_time = soil->time();
     contact->update_penalty();
 
-    BlowRules rules(sequence, parameters.impacts.impact_energy, weight_gravity != 0.0,
+    // The rules' thresholds are fractions of the blow's energy: of the domain's share, like its kinetic
+    // energy.
+    BlowRules rules(sequence, whole_body_share * parameters.impacts.impact_energy, weight_gravity != 0.0,
                     soil->energy_balance().plastic_dissipation, settling_only);
     unsigned int steps = 0, frames_written = 0;
     double peak_force = 0.0, peak_rod_force = 0.0;
@@ -122,7 +161,7 @@ namespace penetrator::blow_sequence
     constexpr unsigned int steps_between_quality_checks = 50;
     const double quality_floor = sequence.remeshing.floor_within_blow();
     const auto throw_unsound_mesh = [&](const std::string &cause) {
-      const solver::LeastConvexCell<2> cell = solver::find_least_convex_cell(*soil, communicator);
+      const solver::LeastConvexCell<dim> cell = solver::find_least_convex_cell(*soil, communicator);
       throw UnsoundMeshError(unsound_mesh_text(blow, cell, quality_floor, cause));
     };
     bool inertia_scaled = false;
@@ -220,21 +259,23 @@ namespace penetrator::blow_sequence
     record.blow = blow;
     record.depth = -contact->tip_height();
     record.increment = record.depth - start_depth;
-    record.peak_force = peak_force;
-    record.impact_energy = a.input - b.input;
-    record.plastic_work = a.plastic - b.plastic;
-    record.viscous_work = a.viscous - b.viscous;
-    record.damping_work = a.damping - b.damping;
+    // Of the whole body: the domain holds its share of every force and energy.
+    const double whole = 1.0 / whole_body_share;
+    record.peak_force = whole * peak_force;
+    record.impact_energy = whole * (a.input - b.input);
+    record.plastic_work = whole * (a.plastic - b.plastic);
+    record.viscous_work = whole * (a.viscous - b.viscous);
+    record.damping_work = whole * (a.damping - b.damping);
     record.phases = phases;
-    record.friction_work = a.friction - b.friction;
-    record.contact_correction_work = a.contact_correction - b.contact_correction;
-    record.absorbed = a.absorbed - b.absorbed;
-    record.elastic_energy_change = a.stored - b.stored;
-    record.kinetic_energy_change = a.kinetic - b.kinetic;
-    record.gravity_work = a.gravity - b.gravity;
-    record.energy_residual = a.residual() - b.residual();
-    record.rod_work = after.rod_work - before.rod_work;
-    record.peak_rod_force = peak_rod_force;
+    record.friction_work = whole * (a.friction - b.friction);
+    record.contact_correction_work = whole * (a.contact_correction - b.contact_correction);
+    record.absorbed = whole * (a.absorbed - b.absorbed);
+    record.elastic_energy_change = whole * (a.stored - b.stored);
+    record.kinetic_energy_change = whole * (a.kinetic - b.kinetic);
+    record.gravity_work = whole * (a.gravity - b.gravity);
+    record.energy_residual = whole * (a.residual() - b.residual());
+    record.rod_work = whole * (after.rod_work - before.rod_work);
+    record.peak_rod_force = whole * peak_rod_force;
     record.bottom_displacement = after.bottom_displacement;
     record.bottom_drift = after.bottom_displacement - before.bottom_displacement;
     record.simulated_time = soil->time() - start_time + flight_time;
@@ -247,73 +288,95 @@ namespace penetrator::blow_sequence
     return record;
   }
 
-  FiniteElementPenetration::FiniteElementPenetration(const RunParameters &parameters, MPI_Comm communicator)
-      : impl(std::make_unique<Implementation>(parameters, communicator,
-                                              geometry::generate_on_root_and_broadcast<2>(
-                                                  [&] {
-                                                    return geometry::mesh_axisymmetric_soil(
-                                                        parameters.soil_domain, parameters.mesh,
-                                                        parameters.penetrator.shell_radius);
-                                                  },
-                                                  communicator)))
+  template <int dim>
+  BlowRecord PenetrationModel<dim>::strike(const unsigned int blow,
+                                           const std::function<void(double)> &frame_writer)
   {
+    const EnergyTotals before = energy_totals();
+    dealii::Tensor<1, dim> strike_velocity;
+    strike_velocity[dim - 1] =
+        -std::sqrt(2.0 * parameters.impacts.impact_energy / parameters.penetrator.mass);
+    contact->set_body_velocity(strike_velocity);
+    return run_until_rest(blow, before, frame_writer);
+  }
+
+  template <int dim>
+  void PenetrationModel<dim>::write_frame(const unsigned int frame, const double time_value)
+  {
+    soil->write_output(parameters.output.directory, "solution", frame, time_value);
+    penetrator_output->write(parameters.output.directory, "penetrator", frame, time_value,
+                             contact->tip_height());
+    solver::PlasticZone zone = solver::measure_plastic_zone(*soil, parameters.output.plastic_strain_threshold,
+                                                            contact->tip_height(), communicator);
+    zone.volume_m3 /= whole_body_share;
+    plastic_zone_table->add(time_value, zone);
+  }
+
+  FiniteElementPenetration::FiniteElementPenetration(const RunParameters &parameters, MPI_Comm communicator)
+      : impl(std::make_unique<Implementation>())
+  {
+    if (parameters.soil_domain.geometry == geometry::SoilDomain::Geometry::axisymmetric)
+      impl->model = std::make_unique<PenetrationModel<2>>(parameters, communicator,
+                                                          initial_soil_mesh<2>(parameters, communicator));
+    else
+      impl->model = std::make_unique<PenetrationModel<3>>(parameters, communicator,
+                                                          initial_soil_mesh<3>(parameters, communicator));
   }
 
   FiniteElementPenetration::~FiniteElementPenetration() = default;
 
   BlowRecord FiniteElementPenetration::settle()
   {
-    const EnergyTotals before = impl->energy_totals();
-    return impl->run_until_rest(0, before, {});
+    return impl->visit([](auto &m) { return m.run_until_rest(0, m.energy_totals(), {}); });
   }
 
   BlowRecord FiniteElementPenetration::strike(const unsigned int blow,
                                               const std::function<void(double)> &frame_writer)
   {
-    const EnergyTotals before = impl->energy_totals();
-    const double mass = impl->parameters.penetrator.mass;
-    dealii::Tensor<1, 2> strike;
-    strike[1] = -std::sqrt(2.0 * impl->parameters.impacts.impact_energy / mass);
-    impl->contact->set_body_velocity(strike);
-    return impl->run_until_rest(blow, before, frame_writer);
+    return impl->visit([&](auto &m) { return m.strike(blow, frame_writer); });
   }
 
   double FiniteElementPenetration::tip_depth() const
   {
-    return -impl->contact->tip_height();
+    return impl->visit([](const auto &m) { return m.tip_depth(); });
   }
 
   double FiniteElementPenetration::stable_time_step() const
   {
-    return impl->soil->stable_time_step();
+    return impl->visit([](const auto &m) { return m.soil->stable_time_step(); });
   }
 
   double FiniteElementPenetration::fresh_mesh_stable_time_step() const
   {
-    return impl->fresh_mesh_stable_time_step;
+    return impl->visit([](const auto &m) { return m.fresh_mesh_stable_time_step; });
   }
 
   unsigned long long FiniteElementPenetration::n_cells() const
   {
-    return impl->triangulation->n_global_active_cells();
+    return impl->visit([](const auto &m) { return m.triangulation->n_global_active_cells(); });
   }
 
   void FiniteElementPenetration::write_frame(const unsigned int frame, const double time_value)
   {
-    impl->soil->write_output(impl->parameters.output.directory, "solution", frame, time_value);
-    impl->penetrator_output->write(impl->parameters.output.directory, "penetrator", frame, time_value,
-                                   impl->contact->tip_height());
-    impl->plastic_zone_table->add(
-        time_value,
-        solver::measure_plastic_zone(*impl->soil, impl->parameters.output.plastic_strain_threshold,
-                                     impl->contact->tip_height(), impl->communicator));
+    impl->visit([&](auto &m) { m.write_frame(frame, time_value); });
   }
 
   ResistanceCurve FiniteElementPenetration::push_at_constant_speed(
       const double push_speed, const double maximum_depth, const double recording_interval,
       const std::function<void(const ResistanceSample &)> &on_record)
   {
-    Implementation &m = *impl;
+    return impl->visit([&](auto &m) {
+      return m.push_at_constant_speed(push_speed, maximum_depth, recording_interval, on_record);
+    });
+  }
+
+  template <int dim>
+  ResistanceCurve PenetrationModel<dim>::push_at_constant_speed(
+      const double push_speed, const double maximum_depth, const double recording_interval,
+      const std::function<void(const ResistanceSample &)> &on_record)
+  {
+    PenetrationModel &m = *this;
+    const double whole = 1.0 / whole_body_share;
     const double start_depth = tip_depth();
     const double start_time = m.soil->time();
     const double start_plastic = m.soil->energy_balance().plastic_dissipation;
@@ -327,14 +390,14 @@ namespace penetrator::blow_sequence
       ResistanceSample sample;
       sample.depth = tip_depth();
       const std::array<double, 2> parts = m.contact->axial_contact_force_parts();
-      sample.nose_force = parts[0];
-      sample.shell_force = parts[1];
-      sample.total_force = m.contact->axial_contact_force();
+      sample.nose_force = whole * parts[0];
+      sample.shell_force = whole * parts[1];
+      sample.total_force = whole * m.contact->axial_contact_force();
       const solver::ContactEnergies contact_energies = m.contact->energies();
       const solver::EnergyBalance soil_energies = m.soil->energy_balance();
-      sample.kinetic_energy = soil_energies.kinetic + contact_energies.body_kinetic;
-      sample.plastic_work = soil_energies.plastic_dissipation - start_plastic;
-      sample.drive_work = contact_energies.drive_work - start_drive_work;
+      sample.kinetic_energy = whole * (soil_energies.kinetic + contact_energies.body_kinetic);
+      sample.plastic_work = whole * (soil_energies.plastic_dissipation - start_plastic);
+      sample.drive_work = whole * (contact_energies.drive_work - start_drive_work);
       sample.steps = steps;
       sample.time = m.soil->time() - start_time;
       curve.samples.push_back(sample);
@@ -372,4 +435,7 @@ namespace penetrator::blow_sequence
       }
     return curve;
   }
+
+  template struct PenetrationModel<2>;
+  template struct PenetrationModel<3>;
 } // namespace penetrator::blow_sequence

@@ -182,10 +182,12 @@ namespace penetrator::blow_sequence
   };
 
   /**
-   * The finite-element model of the run: the axisymmetric soil mesh of
-   * "Soil domain" and "Mesh" in geostatic equilibrium, the explicit engine,
-   * and the rigid penetrator in contact with it, struck blow after blow.
-   * All members are collective over the communicator.
+   * The finite-element model of the run: the soil mesh of "Soil domain"
+   * and "Mesh" (axisymmetric, or a quarter cylinder with Soil domain/
+   * Geometry = 3D) in geostatic equilibrium, the explicit engine, and the
+   * rigid penetrator in contact with it, struck blow after blow. Forces and
+   * energies are those of the whole body in either geometry. All members are
+   * collective over the communicator.
    */
   class FiniteElementPenetration
   {
@@ -238,7 +240,8 @@ namespace penetrator::blow_sequence
      * for a current mesh that cannot follow the next blow), or when meshing, the
      * transfer or the re-equilibration fails on any rank (every rank
      * agrees, base::first_failed_rank); RemeshRecord::outcome says which,
-     * RemeshRecord::refusal_reason why.
+     * RemeshRecord::refusal_reason why. Axisymmetric models only
+     * (parse_run_parameters() refuses Remeshing in 3D): std::logic_error in 3D.
      *
      * Fault injection, for tests only (tests/blow_sequence/
      * remeshing_failure_run_test.cc): the environment variable

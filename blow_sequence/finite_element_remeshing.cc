@@ -131,7 +131,7 @@ namespace penetrator::blow_sequence
 
   RemeshRecord FiniteElementPenetration::remesh(const unsigned int blow, const bool take_a_worse_mesh)
   {
-    Implementation &m = *impl;
+    PenetrationModel<2> &m = impl->axisymmetric();
     const auto wall_start = std::chrono::steady_clock::now();
     const PlantedRemeshFailure planted = planted_remesh_failure(blow);
     RemeshRecord record;

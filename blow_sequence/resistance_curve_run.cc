@@ -55,8 +55,9 @@ namespace penetrator::blow_sequence
     const closed_form::ClosedFormPenetrationModel closed_form = make_closed_form_model(parameters);
 
     FiniteElementPenetration model(parameters, communicator);
-    log << "Finite-element resistance curve (axisymmetric, explicit dynamics, " << model.n_cells()
-        << " soil cells, " << dealii::Utilities::MPI::n_mpi_processes(communicator)
+    log << "Finite-element resistance curve (" << geometry::geometry_name(parameters.soil_domain.geometry)
+        << ", explicit dynamics, " << model.n_cells() << " soil cells, "
+        << dealii::Utilities::MPI::n_mpi_processes(communicator)
         << " MPI rank(s)): pushing the penetrator at " << push.push_speed << " m/s from a tip depth of "
         << model.tip_depth() * 1e3 << " mm to " << push.maximum_depth * 1e3 << " mm, a row every "
         << push.recording_interval * 1e3 << " mm" << std::endl;

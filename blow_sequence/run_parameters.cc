@@ -5,6 +5,7 @@
 #include "geometry/penetrator_surface_mesh.h"
 #include "geometry/soil_mesh.h"
 
+#include <algorithm>
 #include <cmath>
 #include <deal.II/base/parameter_handler.h>
 #include <limits>
@@ -367,6 +368,22 @@ namespace penetrator::blow_sequence
     p.blow_sequence.parse_parameters(prm);
     if (p.blow_sequence.run_finite_element_model)
       check_finite_element_start(p);
+    if (p.soil_domain.geometry == geometry::SoilDomain::Geometry::quarter_cylinder)
+      {
+        // The remesh meshes the deformed meridian outline anew (geometry::extract_outline); a
+        // deformed quarter cylinder is not a body of revolution, and meshing its volume is not written.
+        if (p.blow_sequence.remeshing.enabled)
+          throw std::invalid_argument("Remeshing/Enable remeshing = true is not available with Soil domain/"
+                                      "Geometry = 3D: set Enable remeshing = false (3D runs keep their "
+                                      "first mesh)");
+        // The engine's symmetry planes: the quarter cylinder's cut faces.
+        for (const unsigned int plane :
+             {geometry::soil_boundary_id::symmetry_plane_y, geometry::soil_boundary_id::symmetry_plane_x})
+          if (std::count(p.engine.roller_boundary_ids.begin(), p.engine.roller_boundary_ids.end(), plane) ==
+              0)
+            p.engine.roller_boundary_ids.push_back(plane);
+        p.engine.validate();
+      }
     return p;
   }
 } // namespace penetrator::blow_sequence

@@ -12,6 +12,12 @@ namespace penetrator::geometry
   {
     const SoilDomain defaults;
     prm.enter_subsection("Soil domain");
+    prm.declare_entry("Geometry", "axisymmetric", dealii::Patterns::Selection("axisymmetric|3D"),
+                      "The finite-element model's domain. axisymmetric: the meridian plane (r, z) of the "
+                      "body of revolution. 3D: a quarter of the cylinder (x, y >= 0, rollers on the planes "
+                      "x = 0 and y = 0), hexahedra revolved from the axisymmetric mesh in azimuthal layers "
+                      "of about Mesh/Size far away at the outer radius; its forces and energies are "
+                      "reported for the whole body. 3D runs without Remeshing.");
     prm.declare_entry("Outer radius", std::to_string(defaults.outer_radius), dealii::Patterns::Double(0.0),
                       "Radius of the soil container, in m; > guide-rod radius.");
     prm.declare_entry("Depth", std::to_string(defaults.depth), dealii::Patterns::Double(0.0),
@@ -31,10 +37,16 @@ namespace penetrator::geometry
   void SoilDomain::parse_parameters(dealii::ParameterHandler &prm)
   {
     prm.enter_subsection("Soil domain");
+    geometry = prm.get("Geometry") == "3D" ? Geometry::quarter_cylinder : Geometry::axisymmetric;
     outer_radius = prm.get_double("Outer radius");
     depth = prm.get_double("Depth");
     guide_rod_radius = prm.get_double("Guide-rod radius");
     prm.leave_subsection();
+  }
+
+  const char *geometry_name(const SoilDomain::Geometry geometry)
+  {
+    return geometry == SoilDomain::Geometry::axisymmetric ? "axisymmetric" : "3D quarter cylinder";
   }
 
   void SoilDomain::check(const double penetrator_shell_radius) const

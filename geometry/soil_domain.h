@@ -14,6 +14,13 @@ namespace penetrator::geometry
    */
   struct SoilDomain
   {
+    /** The model's domain: the meridian plane of the body of revolution, or a quarter of it in 3D. */
+    enum class Geometry
+    {
+      axisymmetric,     ///< (r, z) quadrilaterals, hoop strain, 2 pi r weights
+      quarter_cylinder, ///< "3D": hexahedra revolved from them over x, y >= 0, rollers on x = 0 and y = 0
+    };
+    Geometry geometry = Geometry::axisymmetric;
     double outer_radius = 0.3;
     double depth = 0.6;
     /** Radius r0 of the rigid guide rod on the axis; 0 for none (2D only). */
@@ -29,6 +36,9 @@ namespace penetrator::geometry
      */
     void check(double penetrator_shell_radius) const;
   };
+
+  /** For the run log: "axisymmetric" or "3D quarter cylinder". */
+  const char *geometry_name(SoilDomain::Geometry geometry);
 
   /** Mesh sizes and grading of the soil and the penetrator, subsection "Mesh". */
   struct SoilMeshParameters

@@ -295,8 +295,8 @@ TEST_F(PenetratorExecutable, PrintedDefaultsAreACompleteDocumentedParameterFile)
       else
         documentation.clear();
     }
-  // The fifteen subsections' 73 entries (update when entries are added).
-  EXPECT_EQ(entries, 73u);
+  // The fifteen subsections' 74 entries (update when entries are added).
+  EXPECT_EQ(entries, 74u);
   for (const char *subsection :
        {"Penetrator", "Soil", "Environment", "Impacts", "Closed-form model", "Output", "Parameter sweep",
         "Soil domain", "Mesh", "Time stepping", "Boundary conditions", "Contact", "Blow sequence",

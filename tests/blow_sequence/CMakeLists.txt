@@ -22,3 +22,12 @@ use_penetrator_executable(remeshing_failure_run_test)
 
 add_gtest(resume_run_test SOURCES resume_run_test.cc DEPENDS GTest::gtest_main LABELS integration TIMEOUT 900)
 use_penetrator_executable(resume_run_test)
+
+add_gtest(three_dimensional_run_test SOURCES three_dimensional_run_test.cc DEPENDS GTest::gtest_main
+  LABELS integration TIMEOUT 900)
+use_penetrator_executable(three_dimensional_run_test)
+# The 3-blow 3D case against the axisymmetric one (ctest -L study).
+add_test(NAME three_dimensional_run_study_test
+  COMMAND three_dimensional_run_test --gtest_also_run_disabled_tests --gtest_filter=*DISABLED_Study*)
+set_tests_properties(three_dimensional_run_study_test PROPERTIES
+  LABELS study TIMEOUT 900 PROCESSORS 2 ENVIRONMENT "${PENETRATOR_TEST_ENVIRONMENT}")

@@ -15,6 +15,8 @@
 //   Jacobian of 0.3, i.e. after blow 1): killed while writing the checkpoint after the remesh
 //   (the resume does the remesh again) and while writing the next one (the
 //   resume starts from the remeshed mesh).
+// - in 3D (Soil domain/Geometry = 3D, parameter_files/coarse_3d.prm, two
+//   ranks, two blows): killed while writing checkpoint 3 (after blow 2).
 // Refusals: a resume with a changed physical parameter names the entry and
 // both values; on another rank count it names both counts. A resume may
 // extend the run (Impacts/Number of impacts), and then equals the longer
@@ -28,6 +30,7 @@
 #include <fcntl.h>
 #include <regex>
 #include <set>
+#include <sstream>
 #include <thread>
 
 namespace
@@ -65,9 +68,14 @@ namespace
         names.push_back(entry.path().filename().string());
     for (const std::string &name : names)
       {
-        // deal.II's headers carry the time of writing.
-        static const std::regex timestamp("[^\n]*This file was generated[^\n]*\n");
-        files[name] = std::regex_replace(read(run / name), timestamp, "");
+        // deal.II's headers carry the time of writing. Not with std::regex: it recurses once a character,
+        // and a 3D frame's data line is megabytes long.
+        std::istringstream lines(read(run / name));
+        std::string line, kept;
+        while (std::getline(lines, line))
+          if (line.find("This file was generated") == std::string::npos)
+            kept += line + '\n';
+        files[name] = kept;
       }
     if (fs::exists(run / "remeshing.csv"))
       {
@@ -208,6 +216,25 @@ TEST_F(ResumedRun, KilledAroundARemeshEndsAsTheUninterruptedRun)
       SCOPED_TRACE(name);
       expect_same_results(scratch / name, scratch / "uninterrupted");
     }
+}
+
+// The 3D model's checkpoint: its hexahedral mesh, the quarter-cylinder
+// engine and the revolved contact, and the penetrator's 3D surface series.
+TEST_F(ResumedRun, A3DRunKilledWhileWritingACheckpointEndsAsTheUninterruptedRun)
+{
+  const std::string three_d = read(std::string(PENETRATOR_SOURCE_DIR) + "/parameter_files/coarse_3d.prm") +
+                              "\nsubsection Impacts\nset Number of impacts = 2\nend\n";
+  ASSERT_EQ(run_file(three_d, "uninterrupted", two_ranks).exit_status, 0);
+  const RunResult killed =
+      run_file(three_d, "killed", "env PENETRATOR_KILL_DURING_CHECKPOINT=3 " + two_ranks);
+  ASSERT_NE(killed.exit_status, 0);
+  const RunResult resumed = resume("killed", two_ranks);
+  ASSERT_EQ(resumed.exit_status, 0) << resumed.standard_error;
+  EXPECT_NE(resumed.standard_output.find("from checkpoint 2 (blow 1 of 2 done)"), std::string::npos)
+      << resumed.standard_output;
+  EXPECT_NE(resumed.standard_output.find("3D quarter cylinder"), std::string::npos)
+      << resumed.standard_output;
+  expect_same_results(scratch / "killed", scratch / "uninterrupted");
 }
 
 TEST_F(ResumedRun, RefusesChangedPhysicsAndAnotherRankCountAndMayExtendTheRun)
