@@ -37,6 +37,19 @@ def is_axisymmetric(soil_reader):
     return bounds[4] == 0.0 and bounds[5] == 0.0
 
 
+def share_of_the_body(soil_reader):
+    """The part of the body of revolution a 3D soil domain holds: 1/4 for the quarter cylinder x, y >= 0
+    (Soil domain/Geometry = 3D), 1/2 for a half cylinder, 1 for a whole one. The axisymmetric r-z
+    half-plane stands for the whole body (1)."""
+    if is_axisymmetric(soil_reader):
+        return 1.0
+    bounds = soil_reader.GetDataInformation().GetBounds()
+    # Symmetry-plane coordinates are written as exact zeros, but allow for float32 round-off.
+    tolerance = 1e-9 * max(abs(value) for value in bounds)
+    halved = [bounds[0] >= -tolerance, bounds[2] >= -tolerance]
+    return 0.5 ** sum(halved)
+
+
 def time_value_of(reader, blow):
     """The reader's time value for the blow, matched to 1e-9, or SystemExit naming the ones there are."""
     for time in reader.TimestepValues:

@@ -26,6 +26,8 @@ For each chosen blow (a time value of RUN_DIRECTORY/solution.pvd):
     2 pi r, and its integral over the zone's area is the volume of revolution
     (Pappus). This is exact for the straight-sided cells, where the
     rotational extrusion would only give the swept surface, not its volume.
+    A 3D run's quarter cylinder (Soil domain/Geometry = 3D) holds a quarter
+    of the body: its zone's volume is multiplied by 4, as the solver's is.
 An empty zone has depth, radius and volume zero.
 
 Writes OUT/plastic_zone.csv
@@ -135,6 +137,7 @@ class PlasticZoneFilters:
 
     def __init__(self, soil_reader, axisymmetric, threshold):
         self.axisymmetric = axisymmetric
+        self.share_of_the_body = penetrator_view.share_of_the_body(soil_reader)
         self.zone = simple.Clip(Input=soil_reader)
         self.zone.ClipType = "Scalar"
         self.zone.Scalars = ["POINTS", penetrator_view.PLASTIC_STRAIN]
@@ -165,7 +168,7 @@ class PlasticZoneFilters:
         if self.axisymmetric:
             volume = self.integral.PointData["revolution_weight_m"].GetRange()[0]
         else:
-            volume = self.integral.CellData["Volume"].GetRange()[0]
+            volume = self.integral.CellData["Volume"].GetRange()[0] / self.share_of_the_body
         return tip_height - lowest, radius, volume
 
 

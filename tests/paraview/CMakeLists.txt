@@ -36,3 +36,18 @@ add_test(NAME paraview_open_run
     ${CMAKE_CURRENT_BINARY_DIR}/open_run_image.png)
 set_tests_properties(paraview_open_run PROPERTIES
   FIXTURES_REQUIRED paraview_run SKIP_RETURN_CODE 77 RESOURCE_LOCK x_display LABELS integration TIMEOUT 300)
+
+# The same measure of a 3D run (parameter_files/coarse_3d.prm, one blow):
+# the script's quarter cylinder against the solver's whole body.
+set(PARAVIEW_TEST_3D_RUN_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plastic_zone_3d_run)
+add_test(NAME paraview_make_3d_run
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/make_penetrator_run.sh $<TARGET_FILE:penetrator>
+    ${PROJECT_SOURCE_DIR}/parameter_files/coarse_3d.prm ${PARAVIEW_TEST_3D_RUN_DIRECTORY} 0.01 1)
+set_tests_properties(paraview_make_3d_run PROPERTIES
+  FIXTURES_SETUP paraview_3d_run LABELS integration TIMEOUT 600
+  ENVIRONMENT "${PENETRATOR_TEST_ENVIRONMENT}")
+add_test(NAME paraview_plastic_zone_3d
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_plastic_zone_measure.sh ${PARAVIEW_TEST_3D_RUN_DIRECTORY}
+    ${CMAKE_CURRENT_BINARY_DIR}/plastic_zone_3d)
+set_tests_properties(paraview_plastic_zone_3d PROPERTIES
+  FIXTURES_REQUIRED paraview_3d_run SKIP_RETURN_CODE 77 LABELS integration TIMEOUT 300)
