@@ -20,7 +20,7 @@ namespace penetrator::blow_sequence
              "rod_work_J,"
              "peak_rod_force_N,bottom_displacement_m,bottom_drift_m,damping_work_J,first_stop_depth_m,"
              "stops,penetration_steps,penetration_time_s,settling_steps,settling_time_s,flight_time_s,"
-             "contact_correction_J\n";
+             "contact_correction_J,peak_lateral_force_N,lateral_offset_m\n";
       for (const BlowRecord &r : records)
         out << r.blow << ',' << r.depth << ',' << r.increment << ',' << r.peak_force << ',' << r.plastic_work
             << ',' << r.friction_work << ',' << r.absorbed << ',' << r.energy_residual << ','
@@ -30,8 +30,8 @@ namespace penetrator::blow_sequence
             << r.peak_rod_force << ',' << r.bottom_displacement << ',' << r.bottom_drift << ','
             << r.damping_work << ',' << r.phases.first_stop_depth << ',' << r.phases.stops << ','
             << r.phases.penetration_steps << ',' << r.phases.penetration_time << ','
-            << r.phases.settling_steps << ',' << r.phases.settling_time << ',' << r.phases.flight_time
-            << ',' << r.contact_correction_work << '\n';
+            << r.phases.settling_steps << ',' << r.phases.settling_time << ',' << r.phases.flight_time << ','
+            << r.contact_correction_work << ',' << r.peak_lateral_force << ',' << r.lateral_offset << '\n';
     });
   }
 

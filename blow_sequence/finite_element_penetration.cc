@@ -28,12 +28,14 @@ namespace penetrator::blow_sequence
     {
       return geometry::generate_on_root_and_broadcast<dim>(
           [&] {
+            const double shell_radius = parameters.penetrator.shell_radius;
             if constexpr (dim == 2)
-              return geometry::mesh_axisymmetric_soil(parameters.soil_domain, parameters.mesh,
-                                                      parameters.penetrator.shell_radius);
+              return geometry::mesh_axisymmetric_soil(parameters.soil_domain, parameters.mesh, shell_radius);
+            else if (parameters.soil_domain.geometry == geometry::SoilDomain::Geometry::half_cylinder)
+              return geometry::mesh_half_cylinder_soil(parameters.soil_domain, parameters.mesh, shell_radius);
             else
               return geometry::mesh_quarter_cylinder_soil(parameters.soil_domain, parameters.mesh,
-                                                          parameters.penetrator.shell_radius);
+                                                          shell_radius);
           },
           communicator);
     }
@@ -69,6 +71,15 @@ namespace penetrator::blow_sequence
                                                            parameters.soil.mohr_coulomb);
     const double k0 = 1.0 - std::sin(parameters.soil.mohr_coulomb.friction_angle);
     soil->set_geostatic_stress(k0);
+    if (parameters.soil_domain.stone_radius > 0.0)
+      {
+        // The rigid stone: its nodes held where they are, in every direction.
+        const auto in_stone = [domain = parameters.soil_domain](const dealii::Point<dim> &x) {
+          return domain.in_stone(x);
+        };
+        for (unsigned int d = 0; d < dim; ++d)
+          soil->prescribe_velocity(in_stone, d, [](double) { return 0.0; });
+      }
     fresh_mesh_stable_time_step = soil->stable_time_step();
 
     solver::RigidBodyState<dim> start;
@@ -103,8 +114,10 @@ namespace penetrator::blow_sequence
     solver::ContactParameters contact_parameters = parameters.contact;
     contact_parameters.initial_penetration_tolerance = penetration_tolerance;
     solver::RigidBody<dim> body;
-    body.mass = whole_body_share * parameters.penetrator.mass;
+    body.mass = whole_body_share() * parameters.penetrator.mass;
     body.gravity = weight_gravity;
+    if (moves_sideways())
+      body.free_directions[0] = true; // along x, in the half cylinder's symmetry plane
     return std::make_unique<solver::PenetratorContact<dim>>(
         *soil, communicator, *surface, parameters.soil_domain.guide_rod_radius, contact_parameters,
         parameters.soil.interface_friction_angle, parameters.engine.cfl_safety_factor, body, state);
@@ -114,7 +127,7 @@ namespace penetrator::blow_sequence
   double PenetrationModel<dim>::settling_body_damping() const
   {
     // Critical damping 2 sqrt(k M): the domain's stiffness and mass are both its share of the whole's.
-    return whole_body_share * blow_sequence::settling_body_damping(parameters, tip_depth());
+    return whole_body_share() * blow_sequence::settling_body_damping(parameters, tip_depth());
   }
 
   template <int dim>
@@ -147,10 +160,10 @@ namespace penetrator::blow_sequence
 
     // The rules' thresholds are fractions of the blow's energy: of the domain's share, like its kinetic
     // energy.
-    BlowRules rules(sequence, whole_body_share * parameters.impacts.impact_energy, weight_gravity != 0.0,
+    BlowRules rules(sequence, whole_body_share() * parameters.impacts.impact_energy, weight_gravity != 0.0,
                     soil->energy_balance().plastic_dissipation, settling_only);
     unsigned int steps = 0, frames_written = 0;
-    double peak_force = 0.0, peak_rod_force = 0.0;
+    double peak_force = 0.0, peak_rod_force = 0.0, peak_lateral_force = 0.0;
     double flight_time = 0.0;
     BlowPhases phases;
     // A cell's shape changes over many steps: the penetrator moves at most
@@ -193,6 +206,12 @@ namespace penetrator::blow_sequence
           throw_unsound_mesh("a cell reached the floor of its scaled Jacobian");
         const double force = contact->axial_contact_force();
         peak_force = std::max(peak_force, force);
+        if (moves_sideways())
+          {
+            const double lateral = contact->contact_force_on_body()[0];
+            if (std::abs(lateral) > std::abs(peak_lateral_force))
+              peak_lateral_force = lateral;
+          }
         peak_rod_force = std::max(peak_rod_force, contact->guide_rod_force());
         const BlowRules::PenetrationEvent event =
             rules.after_step(contact->axial_velocity(), soil->energy_balance().plastic_dissipation);
@@ -260,7 +279,7 @@ namespace penetrator::blow_sequence
     record.depth = -contact->tip_height();
     record.increment = record.depth - start_depth;
     // Of the whole body: the domain holds its share of every force and energy.
-    const double whole = 1.0 / whole_body_share;
+    const double whole = 1.0 / whole_body_share();
     record.peak_force = whole * peak_force;
     record.impact_energy = whole * (a.input - b.input);
     record.plastic_work = whole * (a.plastic - b.plastic);
@@ -276,6 +295,8 @@ namespace penetrator::blow_sequence
     record.energy_residual = whole * (a.residual() - b.residual());
     record.rod_work = whole * (after.rod_work - before.rod_work);
     record.peak_rod_force = whole * peak_rod_force;
+    record.peak_lateral_force = whole * peak_lateral_force;
+    record.lateral_offset = moves_sideways() ? contact->body_state().position[0] : 0.0;
     record.bottom_displacement = after.bottom_displacement;
     record.bottom_drift = after.bottom_displacement - before.bottom_displacement;
     record.simulated_time = soil->time() - start_time + flight_time;
@@ -308,7 +329,7 @@ namespace penetrator::blow_sequence
                              contact->tip_height());
     solver::PlasticZone zone = solver::measure_plastic_zone(*soil, parameters.output.plastic_strain_threshold,
                                                             contact->tip_height(), communicator);
-    zone.volume_m3 /= whole_body_share;
+    zone.volume_m3 /= whole_body_share();
     plastic_zone_table->add(time_value, zone);
   }
 
@@ -376,7 +397,7 @@ namespace penetrator::blow_sequence
       const std::function<void(const ResistanceSample &)> &on_record)
   {
     PenetrationModel &m = *this;
-    const double whole = 1.0 / whole_body_share;
+    const double whole = 1.0 / whole_body_share();
     const double start_depth = tip_depth();
     const double start_time = m.soil->time();
     const double start_plastic = m.soil->energy_balance().plastic_dissipation;

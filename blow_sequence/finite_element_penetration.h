@@ -83,6 +83,13 @@ namespace penetrator::blow_sequence
     /// (solver::compute_current_mesh_quality).
     double min_scaled_jacobian = 0.0;
     double max_aspect_ratio = 0.0; ///< of the same mesh, longest over shortest cell edge
+    /**
+     * The sideways (x) contact force on the penetrator of the largest
+     * magnitude during the blow, with its sign, N; the penetrator moves
+     * sideways in the 3D half cylinder only (0 in the other geometries).
+     */
+    double peak_lateral_force = 0.0;
+    double lateral_offset = 0.0; ///< the penetrator's axis from the soil's (x) at rest, m
   };
 
   /**

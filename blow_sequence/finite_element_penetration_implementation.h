@@ -33,19 +33,24 @@ namespace penetrator::blow_sequence
 
   /**
    * The finite-element model in @p dim dimensions: the axisymmetric meridian
-   * plane (dim = 2) or the quarter cylinder (dim = 3, Soil domain/Geometry =
-   * 3D). The quarter cylinder holds a quarter of everything extensive: the
-   * penetrator's mass and weight, the soil's mass, the contact force, every
-   * energy; the strike velocity sqrt(2 W / M) and the settling damper's
-   * critical ratio are those of the whole. What it reports (BlowRecord,
-   * ResistanceSample, the plastic zone's volume) is of the whole body, so
-   * both geometries write the same tables.
+   * plane (dim = 2), or the quarter or half cylinder (dim = 3, Soil domain/
+   * Geometry = 3D or 3D half cylinder). A 3D domain holds its share of
+   * everything extensive: the penetrator's mass and weight, the soil's mass,
+   * the contact force, every energy; the strike velocity sqrt(2 W / M) and
+   * the settling damper's critical ratio are those of the whole. What it
+   * reports (BlowRecord, ResistanceSample, the plastic zone's volume) is of
+   * the whole body, so all geometries write the same tables.
    */
   template <int dim>
   struct PenetrationModel
   {
-    /// The part of the body of revolution the domain holds.
-    static constexpr double whole_body_share = dim == 2 ? 1.0 : 0.25;
+    /// The part of the body of revolution the domain holds (geometry::SoilDomain::whole_body_share).
+    double whole_body_share() const { return parameters.soil_domain.whole_body_share(); }
+    /// Whether the penetrator moves sideways (along x): in the 3D half cylinder.
+    bool moves_sideways() const
+    {
+      return parameters.soil_domain.geometry == geometry::SoilDomain::Geometry::half_cylinder;
+    }
     /// The penetrator's surface as the contact sees it: the meridian, or its surface of revolution.
     using Surface = std::conditional_t<dim == 2, geometry::RigidSurface<2>, geometry::RevolvedSurface>;
 

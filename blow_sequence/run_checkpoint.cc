@@ -19,12 +19,13 @@ namespace penetrator::blow_sequence
     // 2: RemeshRecord's returned energy and points in place of the
     // projections' CG iterations (the bounded transfer); 3: its outcome in
     // place of accepted (a refused remesh says why); 4:
-    // BlowRecord::contact_correction_work (the kinematic contact).
-    constexpr std::uint32_t run_state_version = 4;
+    // BlowRecord::contact_correction_work (the kinematic contact); 5: its
+    // peak lateral force and lateral offset (the 3D half cylinder).
+    constexpr std::uint32_t run_state_version = 5;
 
     // The records are saved field by field (visit_fields): a field added to them must be visited too.
     static_assert(
-        sizeof(BlowPhases) == 48 && sizeof(BlowRecord) == 232 && sizeof(RemeshRecord) == 432,
+        sizeof(BlowPhases) == 48 && sizeof(BlowRecord) == 248 && sizeof(RemeshRecord) == 448,
         "BlowRecord, BlowPhases or RemeshRecord changed: update visit_fields() in run_checkpoint.cc");
 
     /// Calls @p visit with every field of @p record, in a fixed order (Record may be const).
@@ -57,7 +58,9 @@ namespace penetrator::blow_sequence
                           &r.phases.settling_time,
                           &r.phases.flight_time,
                           &r.min_scaled_jacobian,
-                          &r.max_aspect_ratio})
+                          &r.max_aspect_ratio,
+                          &r.peak_lateral_force,
+                          &r.lateral_offset})
         visit(*value);
       for (auto *value : {&r.steps, &r.phases.stops, &r.phases.penetration_steps, &r.phases.settling_steps})
         visit(*value);

@@ -368,17 +368,26 @@ namespace penetrator::blow_sequence
     p.blow_sequence.parse_parameters(prm);
     if (p.blow_sequence.run_finite_element_model)
       check_finite_element_start(p);
-    if (p.soil_domain.geometry == geometry::SoilDomain::Geometry::quarter_cylinder)
+    if (p.soil_domain.geometry != geometry::SoilDomain::Geometry::axisymmetric)
       {
         // The remesh meshes the deformed meridian outline anew (geometry::extract_outline); a
-        // deformed quarter cylinder is not a body of revolution, and meshing its volume is not written.
+        // deformed 3D soil is not a body of revolution, and meshing its volume is not written.
+        const bool quarter = p.soil_domain.geometry == geometry::SoilDomain::Geometry::quarter_cylinder;
         if (p.blow_sequence.remeshing.enabled)
-          throw std::invalid_argument("Remeshing/Enable remeshing = true is not available with Soil domain/"
-                                      "Geometry = 3D: set Enable remeshing = false (3D runs keep their "
-                                      "first mesh)");
-        // The engine's symmetry planes: the quarter cylinder's cut faces.
-        for (const unsigned int plane :
-             {geometry::soil_boundary_id::symmetry_plane_y, geometry::soil_boundary_id::symmetry_plane_x})
+          throw std::invalid_argument(std::string("Remeshing/Enable remeshing = true is not available with "
+                                                  "Soil domain/Geometry = ") +
+                                      (quarter ? "3D" : "3D half cylinder") +
+                                      ": set Enable remeshing = false (3D runs keep their first mesh)");
+        if (p.soil_domain.geometry == geometry::SoilDomain::Geometry::half_cylinder &&
+            p.blow_sequence.run_mode == BlowSequenceParameters::RunMode::resistance_curve)
+          throw std::invalid_argument("Blow sequence/Run mode = resistance curve is not available with Soil "
+                                      "domain/Geometry = 3D half cylinder: its penetrator moves sideways "
+                                      "and cannot be pushed along the axis alone; use Geometry = 3D");
+        // The engine's symmetry planes: the cut faces (both of the half cylinder's lie in y = 0).
+        std::vector<unsigned int> planes = {geometry::soil_boundary_id::symmetry_plane_y};
+        if (quarter)
+          planes.push_back(geometry::soil_boundary_id::symmetry_plane_x);
+        for (const unsigned int plane : planes)
           if (std::count(p.engine.roller_boundary_ids.begin(), p.engine.roller_boundary_ids.end(), plane) ==
               0)
             p.engine.roller_boundary_ids.push_back(plane);

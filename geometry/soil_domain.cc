@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <deal.II/base/parameter_handler.h>
+#include <stdexcept>
+#include <string>
 
 namespace penetrator::geometry
 {
@@ -12,12 +14,29 @@ namespace penetrator::geometry
   {
     const SoilDomain defaults;
     prm.enter_subsection("Soil domain");
-    prm.declare_entry("Geometry", "axisymmetric", dealii::Patterns::Selection("axisymmetric|3D"),
+    prm.declare_entry("Geometry", "axisymmetric",
+                      dealii::Patterns::Selection("axisymmetric|3D|3D half cylinder"),
                       "The finite-element model's domain. axisymmetric: the meridian plane (r, z) of the "
                       "body of revolution. 3D: a quarter of the cylinder (x, y >= 0, rollers on the planes "
                       "x = 0 and y = 0), hexahedra revolved from the axisymmetric mesh in azimuthal layers "
-                      "of about Mesh/Size far away at the outer radius; its forces and energies are "
-                      "reported for the whole body. 3D runs without Remeshing.");
+                      "of about Mesh/Size far away at the outer radius. 3D half cylinder: the half y >= 0 "
+                      "(rollers on y = 0) in twice the layers, the penetrator free to move along x as well "
+                      "as down; the geometry of a stone beside the path (Stone radius). Forces and "
+                      "energies are reported for the whole body. 3D runs without Remeshing.");
+    prm.declare_entry("Stone radius", "0", dealii::Patterns::Double(0.0),
+                      "Radius of a rigid stone held in place beside the penetrator's path, in m; 0 for "
+                      "none. Geometry = 3D half cylinder only: the soil nodes within the sphere do not "
+                      "move. Its centre lies in the symmetry plane y = 0 at Stone distance from the axis "
+                      "and Stone depth; the sphere must lie in the soil, clear of the penetrator's shell "
+                      "radius R: R <= distance - radius, distance + radius < Outer radius, "
+                      "0 < depth - radius, depth + radius < Depth.");
+    prm.declare_entry("Stone distance from the axis", std::to_string(defaults.stone_axis_distance),
+                      dealii::Patterns::Double(0.0),
+                      "Distance of the stone's centre from the penetrator's axis, along x, in m; see Stone "
+                      "radius for the range.");
+    prm.declare_entry("Stone depth", std::to_string(defaults.stone_depth), dealii::Patterns::Double(0.0),
+                      "Depth of the stone's centre below the original surface, in m; see Stone radius for "
+                      "the range.");
     prm.declare_entry("Outer radius", std::to_string(defaults.outer_radius), dealii::Patterns::Double(0.0),
                       "Radius of the soil container, in m; > guide-rod radius.");
     prm.declare_entry("Depth", std::to_string(defaults.depth), dealii::Patterns::Double(0.0),
@@ -37,7 +56,13 @@ namespace penetrator::geometry
   void SoilDomain::parse_parameters(dealii::ParameterHandler &prm)
   {
     prm.enter_subsection("Soil domain");
-    geometry = prm.get("Geometry") == "3D" ? Geometry::quarter_cylinder : Geometry::axisymmetric;
+    const std::string geometry_entry = prm.get("Geometry");
+    geometry = geometry_entry == "3D"                 ? Geometry::quarter_cylinder
+               : geometry_entry == "3D half cylinder" ? Geometry::half_cylinder
+                                                      : Geometry::axisymmetric;
+    stone_radius = prm.get_double("Stone radius");
+    stone_axis_distance = prm.get_double("Stone distance from the axis");
+    stone_depth = prm.get_double("Stone depth");
     outer_radius = prm.get_double("Outer radius");
     depth = prm.get_double("Depth");
     guide_rod_radius = prm.get_double("Guide-rod radius");
@@ -46,7 +71,15 @@ namespace penetrator::geometry
 
   const char *geometry_name(const SoilDomain::Geometry geometry)
   {
-    return geometry == SoilDomain::Geometry::axisymmetric ? "axisymmetric" : "3D quarter cylinder";
+    switch (geometry)
+      {
+      case SoilDomain::Geometry::quarter_cylinder:
+        return "3D quarter cylinder";
+      case SoilDomain::Geometry::half_cylinder:
+        return "3D half cylinder";
+      default:
+        return "axisymmetric";
+      }
   }
 
   void SoilDomain::check(const double penetrator_shell_radius) const
@@ -60,6 +93,24 @@ namespace penetrator::geometry
         base::range_text('(', guide_rod_radius, INFINITY, ')', "m (beyond the guide rod)"));
     base::require_in_range(depth > 0.0, "Soil domain/Depth", depth, "m",
                            base::range_text('(', 0.0, INFINITY, ')', "m"));
+    if (stone_radius == 0.0)
+      return;
+    if (geometry != Geometry::half_cylinder)
+      throw std::invalid_argument("Soil domain/Stone radius = " + std::to_string(stone_radius) +
+                                  " m needs Soil domain/Geometry = 3D half cylinder (the stone lies in its "
+                                  "symmetry plane y = 0; the other geometries would mirror it)");
+    base::require_in_range(stone_axis_distance - stone_radius >= penetrator_shell_radius &&
+                               stone_axis_distance + stone_radius < outer_radius,
+                           "Soil domain/Stone distance from the axis", stone_axis_distance, "m",
+                           base::range_text('[', penetrator_shell_radius + stone_radius,
+                                            outer_radius - stone_radius, ')',
+                                            "m for a stone of radius " + std::to_string(stone_radius) +
+                                                " m beside the path, inside the container"));
+    base::require_in_range(stone_depth - stone_radius > 0.0 && stone_depth + stone_radius < depth,
+                           "Soil domain/Stone depth", stone_depth, "m",
+                           base::range_text('(', stone_radius, depth - stone_radius, ')',
+                                            "m for a stone of radius " + std::to_string(stone_radius) +
+                                                " m below the surface, above the bottom"));
   }
 
   void SoilMeshParameters::declare_parameters(dealii::ParameterHandler &prm)

@@ -19,8 +19,30 @@ namespace penetrator::geometry
     {
       axisymmetric,     ///< (r, z) quadrilaterals, hoop strain, 2 pi r weights
       quarter_cylinder, ///< "3D": hexahedra revolved from them over x, y >= 0, rollers on x = 0 and y = 0
+      half_cylinder,    ///< "3D half cylinder": the same over y >= 0, rollers on y = 0
     };
     Geometry geometry = Geometry::axisymmetric;
+    /**
+     * A rigid stone held in place beside the penetrator's path (half
+     * cylinder only): the soil nodes within the sphere of this radius about
+     * (stone_axis_distance, 0, -stone_depth) do not move. 0: no stone. m.
+     */
+    double stone_radius = 0.0;
+    double stone_axis_distance = 0.05; ///< of the stone's centre from the axis, along x, m
+    double stone_depth = 0.05;         ///< of the stone's centre below the original surface, m
+    /// Whether the reference point @p x (m, soil frame) lies in the stone.
+    template <typename PointType>
+    bool in_stone(const PointType &x) const
+    {
+      const double dx = x[0] - stone_axis_distance, dz = x[x.dimension - 1] + stone_depth;
+      const double dy = x.dimension == 3 ? x[1] : 0.0;
+      return stone_radius > 0.0 && dx * dx + dy * dy + dz * dz <= stone_radius * stone_radius;
+    }
+    /// The part of the body of revolution the domain holds: 1 (axisymmetric), 1/4 or 1/2.
+    double whole_body_share() const
+    {
+      return geometry == Geometry::quarter_cylinder ? 0.25 : geometry == Geometry::half_cylinder ? 0.5 : 1.0;
+    }
     double outer_radius = 0.3;
     double depth = 0.6;
     /** Radius r0 of the rigid guide rod on the axis; 0 for none (2D only). */
@@ -31,8 +53,10 @@ namespace penetrator::geometry
 
     /**
      * Throws std::invalid_argument naming the parameter unless
-     * 0 <= r0 < R (the penetrator's shell radius), r0 < outer radius and
-     * depth > 0.
+     * 0 <= r0 < R (the penetrator's shell radius), r0 < outer radius,
+     * depth > 0, and a stone lies in the half cylinder's soil beside the
+     * path: R <= distance - radius, distance + radius < outer radius,
+     * 0 < depth - radius, depth + radius < Depth.
      */
     void check(double penetrator_shell_radius) const;
   };

@@ -282,52 +282,86 @@ namespace penetrator::geometry
     return mesh_soil_outline(rectangle_outline(domain), mesh_parameters, domain.guide_rod_radius);
   }
 
+  namespace
+  {
+    /**
+     * The hollow cylinder's part 0 <= azimuth <= quarter_turns pi / 2 about
+     * the z axis, from the plane y = 0 on, revolved a quarter turn at a time
+     * (gmsh's built-in kernel makes no arc of pi or more).
+     */
+    SoilMesh<3> mesh_revolved_soil(const SoilDomain &domain, const SoilMeshParameters &mesh_parameters,
+                                   const double penetrator_shell_radius, const unsigned int quarter_turns)
+    {
+      domain.check(penetrator_shell_radius);
+      base::require_in_range(
+          domain.guide_rod_radius > 0.0, "Soil domain/Guide-rod radius", domain.guide_rod_radius, "m",
+          base::range_text('(', 0.0, penetrator_shell_radius, ')', "m for the 3D soil mesh"));
+      const SoilOutline outline = rectangle_outline(domain);
+      mesh_parameters.check(domain.outer_radius - domain.guide_rod_radius, domain.depth);
+
+      return rethrowing_gmsh_errors([&] {
+        const GmshSession session("soil_revolved");
+        const GmshOutlineSurface surface = add_outline_surface(outline, mesh_parameters.size_far_away);
+        const int layers = std::max(
+            2, static_cast<int>(std::ceil(0.5 * M_PI * domain.outer_radius / mesh_parameters.size_far_away)));
+        // Revolving the plane (x = r, y = z) about the y axis by -pi/2 sweeps
+        // it into z >= 0; the coordinates are permuted below so that the axis
+        // becomes z and z >= 0 becomes y >= 0. Per swept surface gmsh returns
+        // the turned copy, the volume, then one surface per boundary curve in
+        // the curve loop's order.
+        std::vector<gmsh::vectorpair> turns(quarter_turns);
+        int section = surface.surface;
+        for (gmsh::vectorpair &swept : turns)
+          {
+            gmsh::model::geo::revolve({{2, section}}, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, -0.5 * M_PI, swept,
+                                      {layers}, {}, true);
+            if (swept.size() != surface.curves.size() + 2 || swept[1].first != 3)
+              throw std::logic_error("gmsh's revolution of the soil section returned unexpected entities");
+            section = swept[0].second;
+          }
+        gmsh::model::geo::synchronize();
+        set_graded_size_field(mesh_parameters, domain.guide_rod_radius,
+                              10.0 * (domain.outer_radius + domain.depth), 1.0);
+        gmsh::model::mesh::generate(3);
+
+        SoilMesh<3> mesh;
+        GmshNodeTable nodes;
+        for (const gmsh::vectorpair &swept : turns)
+          {
+            require_only(gmsh_hexahedron, 3, swept[1].second, "hexahedra");
+            const auto cells =
+                renumbered(element_nodes(gmsh_hexahedron, swept[1].second), dealii_from_gmsh_hex, nodes);
+            mesh.cells.insert(mesh.cells.end(), cells.begin(), cells.end());
+          }
+        const auto add_surface = [&](const int tag, const unsigned int boundary_id) {
+          append_boundary_faces(mesh,
+                                renumbered(element_nodes(gmsh_quadrangle, tag), dealii_from_gmsh_quad, nodes),
+                                boundary_id);
+        };
+        add_surface(surface.surface, soil_boundary_id::symmetry_plane_y);
+        // The last turned copy: the plane x = 0 after a quarter turn, y = 0 (x < 0) after a half.
+        add_surface(section, quarter_turns == 1 ? soil_boundary_id::symmetry_plane_x
+                                                : soil_boundary_id::symmetry_plane_y);
+        for (const gmsh::vectorpair &swept : turns)
+          for (std::size_t i = 0; i < surface.curves.size(); ++i)
+            add_surface(swept[2 + i].second, outline.segment_boundary_ids[i]);
+        for (const auto &x : nodes.used_coordinates())
+          mesh.vertices.emplace_back(x[0], x[2], x[1]);
+        return mesh;
+      });
+    }
+  } // namespace
+
   SoilMesh<3> mesh_quarter_cylinder_soil(const SoilDomain &domain, const SoilMeshParameters &mesh_parameters,
                                          const double penetrator_shell_radius)
   {
-    domain.check(penetrator_shell_radius);
-    base::require_in_range(
-        domain.guide_rod_radius > 0.0, "Soil domain/Guide-rod radius", domain.guide_rod_radius, "m",
-        base::range_text('(', 0.0, penetrator_shell_radius, ')', "m for the 3D soil mesh"));
-    const SoilOutline outline = rectangle_outline(domain);
-    mesh_parameters.check(domain.outer_radius - domain.guide_rod_radius, domain.depth);
+    return mesh_revolved_soil(domain, mesh_parameters, penetrator_shell_radius, 1);
+  }
 
-    return rethrowing_gmsh_errors([&] {
-      const GmshSession session("soil_quarter_cylinder");
-      const GmshOutlineSurface surface = add_outline_surface(outline, mesh_parameters.size_far_away);
-      const int layers = std::max(
-          2, static_cast<int>(std::ceil(0.5 * M_PI * domain.outer_radius / mesh_parameters.size_far_away)));
-      // Revolving the plane (x = r, y = z) about the y axis by -pi/2 sweeps it
-      // into the quarter z >= 0; the coordinates are permuted below so that the
-      // axis becomes z. Per swept surface gmsh returns the turned copy, the
-      // volume, then one surface per boundary curve in the curve loop's order.
-      gmsh::vectorpair swept;
-      gmsh::model::geo::revolve({{2, surface.surface}}, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, -0.5 * M_PI, swept,
-                                {layers}, {}, true);
-      if (swept.size() != surface.curves.size() + 2 || swept[1].first != 3)
-        throw std::logic_error("gmsh's revolution of the soil section returned unexpected entities");
-      gmsh::model::geo::synchronize();
-      set_graded_size_field(mesh_parameters, domain.guide_rod_radius,
-                            10.0 * (domain.outer_radius + domain.depth), 1.0);
-      gmsh::model::mesh::generate(3);
-      const int volume = swept[1].second;
-      require_only(gmsh_hexahedron, 3, volume, "hexahedra");
-
-      SoilMesh<3> mesh;
-      GmshNodeTable nodes;
-      mesh.cells = renumbered(element_nodes(gmsh_hexahedron, volume), dealii_from_gmsh_hex, nodes);
-      const auto add_surface = [&](const int tag, const unsigned int boundary_id) {
-        append_boundary_faces(
-            mesh, renumbered(element_nodes(gmsh_quadrangle, tag), dealii_from_gmsh_quad, nodes), boundary_id);
-      };
-      add_surface(surface.surface, soil_boundary_id::symmetry_plane_y);
-      add_surface(swept[0].second, soil_boundary_id::symmetry_plane_x);
-      for (std::size_t i = 0; i < surface.curves.size(); ++i)
-        add_surface(swept[2 + i].second, outline.segment_boundary_ids[i]);
-      for (const auto &x : nodes.used_coordinates())
-        mesh.vertices.emplace_back(x[0], x[2], x[1]);
-      return mesh;
-    });
+  SoilMesh<3> mesh_half_cylinder_soil(const SoilDomain &domain, const SoilMeshParameters &mesh_parameters,
+                                      const double penetrator_shell_radius)
+  {
+    return mesh_revolved_soil(domain, mesh_parameters, penetrator_shell_radius, 2);
   }
 
   namespace

@@ -94,13 +94,20 @@ namespace penetrator::geometry
                                      double penetrator_shell_radius);
 
   /**
-   * The 3D counterpart for cross-checks: a quarter of the hollow cylinder
-   * (x, y >= 0, r0 <= r <= outer radius) with symmetry planes y = 0 and
-   * x = 0, hexahedra from revolving the graded 2D mesh by pi/2 in layers of
-   * about Size far away at the outer radius. Needs r0 > 0.
+   * The 3D counterpart: a quarter of the hollow cylinder (x, y >= 0,
+   * r0 <= r <= outer radius) with symmetry planes y = 0 and x = 0,
+   * hexahedra from revolving the graded 2D mesh by pi/2 in layers of about
+   * Size far away at the outer radius. Needs r0 > 0.
    */
   SoilMesh<3> mesh_quarter_cylinder_soil(const SoilDomain &domain, const SoilMeshParameters &mesh_parameters,
                                          double penetrator_shell_radius);
+
+  /**
+   * The half of the hollow cylinder y >= 0, revolved by pi in the same
+   * layers: both its cut faces lie in the plane y = 0 (symmetry_plane_y).
+   */
+  SoilMesh<3> mesh_half_cylinder_soil(const SoilDomain &domain, const SoilMeshParameters &mesh_parameters,
+                                      double penetrator_shell_radius);
 
   /**
    * Calls @p generate on rank 0 of @p communicator only (gmsh is serial and

@@ -414,8 +414,13 @@ namespace penetrator::solver
     else
       {
         constexpr unsigned int axis = dim - 1;
-        const bool axial_only = m.body.free_directions == RigidBody<dim>::axis_only();
-        if (!axial_only || m.force_on_body.norm() > 0.0 || !(maximum_time > 0.0))
+        // A body free to move sideways flies straight down only from rest on the axis (the start of a run):
+        // the clearance is measured about the soil's axis.
+        bool on_the_axis = true;
+        for (unsigned int d = 0; d < axis; ++d)
+          on_the_axis = on_the_axis && m.state.position[d] == 0.0 && m.state.velocity[d] == 0.0 &&
+                        m.state.acceleration[d] == 0.0;
+        if (!on_the_axis || m.force_on_body.norm() > 0.0 || !(maximum_time > 0.0))
           return 0.0;
         // Downward clearance of the nearest node below the body's lower surface.
         double clearance = std::numeric_limits<double>::infinity();

@@ -236,7 +236,8 @@ namespace penetrator::solver
      * remaining motion to be left out over the flight. The body's energy
      * terms stay exact (kinetic plus potential energy are conserved along
      * the path). Bodies of revolution (a surface with a meridian(): the 2D
-     * RigidSurface, the RevolvedSurface) moving along the axis only;
+     * RigidSurface, the RevolvedSurface) moving along the axis only (a body
+     * free to move sideways: from rest on the axis, the start of a run);
      * returns 0 otherwise. Collective.
      */
     double fly_freely(double maximum_time);

@@ -18,6 +18,7 @@
 // - The audit closes to 1e-3 W (measured 6e-4 W; with the 2D file's penalty
 //   factor 0.5, 3.4e-3 W: docs/measurements.md, 3D at run level).
 // - Remeshing is refused in 3D, naming the entry.
+// - A stone beside the path, in the half cylinder: see its test below.
 
 #include "tests/support/penetrator_run_support.h"
 
@@ -102,6 +103,57 @@ TEST_F(ThreeDimensionalRun, DISABLED_StudyThreeBlowsFollowTheAxisymmetricRun)
       EXPECT_LT(std::abs(q.at("depth_m") / m.at("depth_m") - 1.0), 0.05) << "blow " << blow;
       EXPECT_LT(std::abs(q.at("energy_residual_J")), 1e-3) << "blow " << blow;
     }
+}
+
+// A stone beside the path (parameter_files/coarse_3d_stone.prm: the half
+// cylinder, a rigid stone of 15 mm radius 35 mm from the axis and 30 mm
+// deep, 2.5 mm clear of the shell), blow 1, two ranks:
+// - the half cylinder without a stone is the axisymmetric body within the
+//   issue's 5 % (it is the quarter cylinder twice: measured 27.357 mm
+//   against the quarter's 27.356 mm);
+// - a stone far away (110 mm from the axis, 20 mm radius) changes the depth
+//   by less than the mesh's own change, measured in the test as the
+//   axisymmetric model's change when its soil mesh is halved;
+// - the stone next to the path moves the penetrator sideways: its offset at
+//   rest is ten times and more the offset of the run without a stone (which
+//   is round-off grown over the blow: 0.26 um). Measured: +7.6 um, towards
+//   the stone (docs/measurements.md, A stone beside the path: not what the
+//   issue expects, and not yet understood; the direction is not asserted).
+TEST_F(ThreeDimensionalRun, AStoneBesideThePathMovesThePenetratorSideways)
+{
+  const std::string stone_file = std::string(PENETRATOR_SOURCE_DIR) + "/parameter_files/coarse_3d_stone.prm";
+  const auto half_cylinder = [&](const std::string &stone, const std::string &name) {
+    const RunResult result = run_file(
+        read(stone_file) + one_blow + "\nsubsection Soil domain\n" + stone + "\nend\n", name, two_ranks);
+    EXPECT_EQ(result.exit_status, 0) << result.standard_output << result.standard_error;
+    const Table table = read_table(scratch / name / "depth_vs_impact.csv");
+    EXPECT_EQ(table.rows.size(), 2u) << name;
+    return table.rows.size() == 2 ? table.rows[1] : std::map<std::string, double>();
+  };
+  const auto none = half_cylinder("set Stone radius = 0", "no_stone");
+  const auto far =
+      half_cylinder("set Stone radius = 0.02\nset Stone distance from the axis = 0.11", "far_stone");
+  const auto near = half_cylinder("", "near_stone");
+  ASSERT_FALSE(none.empty() || far.empty() || near.empty());
+
+  const std::string halved =
+      "\nsubsection Mesh\nset Size near the axis = 0.002\nset Size far away = 0.015\nend\n";
+  const Table meridian = run_case(one_blow + axisymmetric, "meridian");
+  const Table meridian_fine = run_case(one_blow + axisymmetric + halved, "meridian_fine");
+  ASSERT_EQ(meridian.rows.size(), 2u);
+  ASSERT_EQ(meridian_fine.rows.size(), 2u);
+  const double mesh_change = std::abs(meridian_fine.rows[1].at("depth_m") - meridian.rows[1].at("depth_m"));
+
+  std::printf("half cylinder, blow 1: depth %.4f mm without a stone, %.4f mm with the far one (mesh's own "
+              "change %.4f mm), %.4f mm with the near one; peak lateral force %.3g N, %.3g N, %.3g N "
+              "(axial %.1f N); lateral offset %.3g mm, %.3g mm, %.3g mm\n",
+              none.at("depth_m") * 1e3, far.at("depth_m") * 1e3, mesh_change * 1e3, near.at("depth_m") * 1e3,
+              none.at("peak_lateral_force_N"), far.at("peak_lateral_force_N"),
+              near.at("peak_lateral_force_N"), near.at("peak_force_N"), none.at("lateral_offset_m") * 1e3,
+              far.at("lateral_offset_m") * 1e3, near.at("lateral_offset_m") * 1e3);
+  EXPECT_LT(std::abs(none.at("depth_m") / meridian.rows[1].at("depth_m") - 1.0), 0.05);
+  EXPECT_LT(std::abs(far.at("depth_m") - none.at("depth_m")), mesh_change);
+  EXPECT_GT(std::abs(near.at("lateral_offset_m")), 10.0 * std::abs(none.at("lateral_offset_m")));
 }
 
 TEST_F(ThreeDimensionalRun, RemeshingIsRefusedNamingTheEntry)

@@ -194,6 +194,62 @@ namespace
     EXPECT_GT(quality.min_scaled_jacobian, 0.3) << quality;
   }
 
+  // The half cylinder is two quarter turns: the volume of its chords over
+  // pi, both cut faces in the plane y = 0 (x > 0 and x < 0) with the id of
+  // that plane, and no face left inside between the turns.
+  TEST(SoilMesh, HalfCylinderHasTheVolumeOfItsChordsAndBothCutFacesInThePlaneYZero)
+  {
+    SoilDomain domain = test_domain();
+    domain.outer_radius = 0.1;
+    domain.depth = 0.15;
+    domain.guide_rod_radius = 0.004;
+    SoilMeshParameters sizes = test_sizes();
+    sizes.size_near_axis = 0.01;
+    sizes.fine_zone_depth = 0.05;
+    dealii::Triangulation<3> triangulation;
+    create_triangulation(mesh_half_cylinder_soil(domain, sizes, shell_radius), triangulation);
+
+    std::set<long> outer_angles;
+    double cut_area_at_positive_x = 0.0, cut_area_at_negative_x = 0.0;
+    for (const auto &cell : triangulation.active_cell_iterators())
+      for (const unsigned int f : cell->face_indices())
+        if (cell->face(f)->at_boundary())
+          {
+            const auto face = cell->face(f);
+            const double r = std::hypot(face->center()[0], face->center()[1]);
+            switch (face->boundary_id())
+              {
+              case soil_boundary_id::symmetry_plane_y:
+                for (const unsigned int v : face->vertex_indices())
+                  EXPECT_NEAR(face->vertex(v)[1], 0.0, 1e-12);
+                (face->center()[0] > 0.0 ? cut_area_at_positive_x : cut_area_at_negative_x) += face->measure();
+                break;
+              case soil_boundary_id::outer_side:
+                for (const unsigned int v : face->vertex_indices())
+                  outer_angles.insert(std::lround(1e6 * std::atan2(face->vertex(v)[1], face->vertex(v)[0])));
+                break;
+              case soil_boundary_id::axis_or_guide_rod:
+                EXPECT_LT(r, domain.guide_rod_radius);
+                break;
+              case soil_boundary_id::top_surface:
+              case soil_boundary_id::bottom:
+                break;
+              default:
+                ADD_FAILURE() << "boundary face with id " << face->boundary_id() << " at " << face->center();
+              }
+          }
+    const double cut_area = (domain.outer_radius - domain.guide_rod_radius) * domain.depth;
+    EXPECT_NEAR(cut_area_at_positive_x, cut_area, 1e-12 * cut_area);
+    EXPECT_NEAR(cut_area_at_negative_x, cut_area, 1e-12 * cut_area);
+    const unsigned int layers = outer_angles.size() - 1;
+    ASSERT_GE(layers, 4u);
+    const double angle = M_PI / layers;
+    const double r0 = domain.guide_rod_radius;
+    const double r1 = domain.outer_radius;
+    const double chord_volume = layers * std::sin(angle) * (r1 * r1 - r0 * r0) * domain.depth / 2.0;
+    EXPECT_NEAR(dealii::GridTools::volume(triangulation), chord_volume, 1e-12 * chord_volume);
+  }
+
   double polygon_area(const SoilOutline &outline)
   {
     double twice = 0.0;
