@@ -126,20 +126,42 @@ namespace
     EXPECT_LT(quality.max_aspect_ratio, 5.0) << quality;
   }
 
-  // Oracle: the exact volume of the hexahedra revolved in n layers of angle
-  // d = pi / (2 n): their straight hoop edges are chords, so the volume is
-  // n sin(d) (R1^2 - r0^2) depth / 2, to round-off.
-  TEST(SoilMesh, QuarterCylinderHasTheVolumeOfItsChordsAndBoundaryIdsOnTheRightFaces)
+  /// The small container the revolved meshes are tested on.
+  SoilDomain revolved_test_domain()
   {
     SoilDomain domain = test_domain();
     domain.outer_radius = 0.1;
     domain.depth = 0.15;
     domain.guide_rod_radius = 0.004;
+    return domain;
+  }
+
+  SoilMeshParameters revolved_test_sizes()
+  {
     SoilMeshParameters sizes = test_sizes();
     sizes.size_near_axis = 0.01;
     sizes.fine_zone_depth = 0.05;
+    return sizes;
+  }
+
+  /**
+   * The exact volume of the hexahedra revolved over @p sweep in @p layers
+   * layers of angle d = sweep / layers: their straight hoop edges are
+   * chords, so the volume is layers sin(d) (R1^2 - r0^2) depth / 2.
+   */
+  double chord_volume(const SoilDomain &domain, const unsigned int layers, const double sweep)
+  {
+    const double r0 = domain.guide_rod_radius, r1 = domain.outer_radius;
+    return layers * std::sin(sweep / layers) * (r1 * r1 - r0 * r0) * domain.depth / 2.0;
+  }
+
+  // Oracle: the chords' volume (chord_volume), to round-off.
+  TEST(SoilMesh, QuarterCylinderHasTheVolumeOfItsChordsAndBoundaryIdsOnTheRightFaces)
+  {
+    const SoilDomain domain = revolved_test_domain();
     dealii::Triangulation<3> triangulation;
-    create_triangulation(mesh_quarter_cylinder_soil(domain, sizes, shell_radius), triangulation);
+    create_triangulation(mesh_quarter_cylinder_soil(domain, revolved_test_sizes(), shell_radius),
+                         triangulation);
 
     std::set<long> outer_angles;
     for (const auto &cell : triangulation.active_cell_iterators())
@@ -182,11 +204,8 @@ namespace
     EXPECT_EQ(boundary_measure_by_id(triangulation).size(), 6u);
     const unsigned int layers = outer_angles.size() - 1;
     ASSERT_GE(layers, 2u);
-    const double angle = 0.5 * M_PI / layers;
-    const double r0 = domain.guide_rod_radius;
-    const double r1 = domain.outer_radius;
-    const double chord_volume = layers * std::sin(angle) * (r1 * r1 - r0 * r0) * domain.depth / 2.0;
-    EXPECT_NEAR(dealii::GridTools::volume(triangulation), chord_volume, 1e-12 * chord_volume);
+    const double volume = chord_volume(domain, layers, 0.5 * M_PI);
+    EXPECT_NEAR(dealii::GridTools::volume(triangulation), volume, 1e-12 * volume);
 
     // Revolved quads of bounded quality stay so, and the hoop edges near the
     // rod are short: the aspect ratio is large there, by construction.
@@ -199,15 +218,9 @@ namespace
   // that plane, and no face left inside between the turns.
   TEST(SoilMesh, HalfCylinderHasTheVolumeOfItsChordsAndBothCutFacesInThePlaneYZero)
   {
-    SoilDomain domain = test_domain();
-    domain.outer_radius = 0.1;
-    domain.depth = 0.15;
-    domain.guide_rod_radius = 0.004;
-    SoilMeshParameters sizes = test_sizes();
-    sizes.size_near_axis = 0.01;
-    sizes.fine_zone_depth = 0.05;
+    const SoilDomain domain = revolved_test_domain();
     dealii::Triangulation<3> triangulation;
-    create_triangulation(mesh_half_cylinder_soil(domain, sizes, shell_radius), triangulation);
+    create_triangulation(mesh_half_cylinder_soil(domain, revolved_test_sizes(), shell_radius), triangulation);
 
     std::set<long> outer_angles;
     double cut_area_at_positive_x = 0.0, cut_area_at_negative_x = 0.0;
@@ -222,7 +235,8 @@ namespace
               case soil_boundary_id::symmetry_plane_y:
                 for (const unsigned int v : face->vertex_indices())
                   EXPECT_NEAR(face->vertex(v)[1], 0.0, 1e-12);
-                (face->center()[0] > 0.0 ? cut_area_at_positive_x : cut_area_at_negative_x) += face->measure();
+                (face->center()[0] > 0.0 ? cut_area_at_positive_x : cut_area_at_negative_x) +=
+                    face->measure();
                 break;
               case soil_boundary_id::outer_side:
                 for (const unsigned int v : face->vertex_indices())
@@ -243,11 +257,8 @@ namespace
     EXPECT_NEAR(cut_area_at_negative_x, cut_area, 1e-12 * cut_area);
     const unsigned int layers = outer_angles.size() - 1;
     ASSERT_GE(layers, 4u);
-    const double angle = M_PI / layers;
-    const double r0 = domain.guide_rod_radius;
-    const double r1 = domain.outer_radius;
-    const double chord_volume = layers * std::sin(angle) * (r1 * r1 - r0 * r0) * domain.depth / 2.0;
-    EXPECT_NEAR(dealii::GridTools::volume(triangulation), chord_volume, 1e-12 * chord_volume);
+    const double volume = chord_volume(domain, layers, M_PI);
+    EXPECT_NEAR(dealii::GridTools::volume(triangulation), volume, 1e-12 * volume);
   }
 
   double polygon_area(const SoilOutline &outline)
