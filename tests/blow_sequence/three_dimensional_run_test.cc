@@ -116,9 +116,10 @@ TEST_F(ThreeDimensionalRun, DISABLED_StudyThreeBlowsFollowTheAxisymmetricRun)
 //   axisymmetric model's change when its soil mesh is halved;
 // - the stone next to the path moves the penetrator sideways: its offset at
 //   rest is ten times and more the offset of the run without a stone (which
-//   is round-off grown over the blow: 0.26 um). Measured: +7.6 um, towards
-//   the stone (docs/measurements.md, A stone beside the path: not what the
-//   issue expects, and not yet understood; the direction is not asserted).
+//   is round-off grown over the blow: 0.09 um). Measured: +7.6 um, towards
+//   the stone. That is not what the issue expects, so the direction is not
+//   asserted: the held, bonded stone unloads the soil between it and the
+//   nose (docs/measurements.md, A stone beside the path).
 TEST_F(ThreeDimensionalRun, AStoneBesideThePathMovesThePenetratorSideways)
 {
   const std::string stone_file = std::string(PENETRATOR_SOURCE_DIR) + "/parameter_files/coarse_3d_stone.prm";
