@@ -156,6 +156,8 @@ namespace penetrator::blow_sequence
     const auto &sequence = parameters.blow_sequence;
     const double start_depth = -contact->tip_height();
     const double start_time = soil->time();
+    // What the run reports is of the whole body: the domain holds its share of every force and energy.
+    const double whole = 1.0 / whole_body_share();
     contact->update_penalty();
 
     // The rules' thresholds are fractions of the blow's energy: of the domain's share, like its kinetic
@@ -245,8 +247,8 @@ namespace penetrator::blow_sequence
           {
             std::ostringstream message;
             message << "blow " << blow << " has not come to rest after " << time_in_blow
-                    << " s = Blow sequence/Maximum blow duration (kinetic energy " << kinetic_energy()
-                    << " J, rest threshold " << rules.rest_energy() << " J, penetrator velocity "
+                    << " s = Blow sequence/Maximum blow duration (kinetic energy " << whole * kinetic_energy()
+                    << " J, rest threshold " << whole * rules.rest_energy() << " J, penetrator velocity "
                     << contact->axial_velocity() << " m/s): raise the maximum duration or the rest "
                     << "threshold, or check for a soil that cannot stop the penetrator";
             throw std::runtime_error(message.str());
@@ -278,8 +280,6 @@ namespace penetrator::blow_sequence
     record.blow = blow;
     record.depth = -contact->tip_height();
     record.increment = record.depth - start_depth;
-    // Of the whole body: the domain holds its share of every force and energy.
-    const double whole = 1.0 / whole_body_share();
     record.peak_force = whole * peak_force;
     record.impact_energy = whole * (a.input - b.input);
     record.plastic_work = whole * (a.plastic - b.plastic);

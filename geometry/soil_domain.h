@@ -14,7 +14,7 @@ namespace penetrator::geometry
    */
   struct SoilDomain
   {
-    /** The model's domain: the meridian plane of the body of revolution, or a quarter of it in 3D. */
+    /** The model's domain: the meridian plane of the body of revolution, or a quarter or half of it in 3D. */
     enum class Geometry
     {
       axisymmetric,     ///< (r, z) quadrilaterals, hoop strain, 2 pi r weights
@@ -61,7 +61,7 @@ namespace penetrator::geometry
     void check(double penetrator_shell_radius) const;
   };
 
-  /** For the run log: "axisymmetric" or "3D quarter cylinder". */
+  /** For the run log: "axisymmetric", "3D quarter cylinder" or "3D half cylinder". */
   const char *geometry_name(SoilDomain::Geometry geometry);
 
   /** Mesh sizes and grading of the soil and the penetrator, subsection "Mesh". */

@@ -41,10 +41,11 @@ namespace
   class ThreeDimensionalRun : public penetrator::testing::PenetratorRun
   {
   protected:
-    /// The 3D case with @p appended entries, run on two ranks as NAME: its depth_vs_impact.csv.
-    Table run_case(const std::string &appended, const std::string &name, std::string *log = nullptr) const
+    /// @p file (the 3D case) with @p appended entries, run on two ranks as NAME: its depth_vs_impact.csv.
+    Table run_case(const std::string &appended, const std::string &name, std::string *log = nullptr,
+                   const std::string &file = three_d_file) const
     {
-      const RunResult result = run_file(read(three_d_file) + appended, name, two_ranks);
+      const RunResult result = run_file(read(file) + appended, name, two_ranks);
       EXPECT_EQ(result.exit_status, 0) << result.standard_output << result.standard_error;
       if (log != nullptr)
         *log = result.standard_output;
@@ -124,10 +125,8 @@ TEST_F(ThreeDimensionalRun, AStoneBesideThePathMovesThePenetratorSideways)
 {
   const std::string stone_file = std::string(PENETRATOR_SOURCE_DIR) + "/parameter_files/coarse_3d_stone.prm";
   const auto half_cylinder = [&](const std::string &stone, const std::string &name) {
-    const RunResult result = run_file(
-        read(stone_file) + one_blow + "\nsubsection Soil domain\n" + stone + "\nend\n", name, two_ranks);
-    EXPECT_EQ(result.exit_status, 0) << result.standard_output << result.standard_error;
-    const Table table = read_table(scratch / name / "depth_vs_impact.csv");
+    const Table table =
+        run_case(one_blow + "\nsubsection Soil domain\n" + stone + "\nend\n", name, nullptr, stone_file);
     EXPECT_EQ(table.rows.size(), 2u) << name;
     return table.rows.size() == 2 ? table.rows[1] : std::map<std::string, double>();
   };
