@@ -13,6 +13,7 @@ namespace penetrator::impact
     const base::CheckedEntry settling_damping_ratio_entry{"Settling damping ratio", "", base::positive()};
     const base::CheckedEntry elastic_relanding_fraction_entry{
         "Elastic re-landing fraction", "", {0.0, false, 1.0, false}};
+    const base::CheckedEntry rest_tolerance_entry{"Rest solve tolerance", "", {0.0, false, 1.0, false}};
     const base::CheckedEntry rest_velocity_entry{"Rest velocity", "m/s", base::positive()};
     const base::CheckedEntry rest_kinetic_energy_fraction_entry{
         "Rest kinetic energy fraction", "", {0.0, false, 1.0, false}};
@@ -61,6 +62,29 @@ namespace penetrator::impact
         "penetrator on the soil's elastic stiffness. On the coarse case 0.5 settles fastest "
         "(about 2000 steps a blow, against 4000 at 1 and 5000 at 2, with depths within "
         "0.1 %); below it the penetrator bounces.");
+    prm.declare_entry("Rest", defaults.rest == Rest::static_solve ? "static solve" : "damped settling",
+                      dealii::Patterns::Selection("damped settling|static solve"),
+                      "How a blow reaches its rest once its penetration is over, with Settling = damped. "
+                      "'damped settling' steps the damped dynamics until the soil and the penetrator are "
+                      "at rest. 'static solve' finds the static equilibrium of the configuration at the "
+                      "end of the penetration at once: Newton iterations on the soil's nodal forces (the "
+                      "Mohr-Coulomb return over the whole increment, gravity, far-field springs, the "
+                      "penalty contact with its friction stick from the first stop) and the penetrator's "
+                      "axial position (its contact force equal to its weight), with the elastic tangent "
+                      "solved by conjugate gradients with Trilinos ML's algebraic multigrid "
+                      "(docs/finite_element_model.md, The static rest). The energy it takes out (the "
+                      "kinetic energy there was and the work of the unbalanced forces) is booked as "
+                      "rest_energy_J. A solve that does not converge falls back to the damped settling "
+                      "from the same state (rest_method in depth_vs_impact.csv, the reason in the log). "
+                      "Needs Contact/Method = penalty.");
+    base::declare_checked(prm, rest_tolerance_entry, defaults.rest_tolerance,
+                          "With Rest = static solve: the rest is found when every free nodal force is "
+                          "below this fraction of the larger of the blow's peak contact force and the "
+                          "penetrator's weight, and the penetrator's unbalanced force below this fraction "
+                          "of its weight.");
+    base::declare_bounded_integer(prm, "Rest solve maximum iterations", defaults.rest_maximum_iterations, 1,
+                                  "With Rest = static solve: the Newton iterations after which the solve "
+                                  "gives up and the blow falls back to the damped settling.");
     prm.declare_entry("Penetration phase",
                       defaults.penetration_through_relandings ? "plastic re-landings" : "first stop",
                       dealii::Patterns::Selection("first stop|plastic re-landings"),
@@ -122,6 +146,9 @@ namespace penetrator::impact
       settling_damping_factor = base::get_checked(blow_sequence, settling_damping_factor_entry);
       settling_damping_ratio = base::get_checked(blow_sequence, settling_damping_ratio_entry);
       settling_mass_scaling = prm.get_bool("Settling mass scaling");
+      rest = prm.get("Rest") == "static solve" ? Rest::static_solve : Rest::damped_settling;
+      rest_tolerance = base::get_checked(blow_sequence, rest_tolerance_entry);
+      rest_maximum_iterations = prm.get_integer("Rest solve maximum iterations");
       penetration_through_relandings = prm.get("Penetration phase") == "plastic re-landings";
       elastic_relanding_fraction = base::get_checked(blow_sequence, elastic_relanding_fraction_entry);
       rest_kinetic_energy_fraction = base::get_checked(blow_sequence, rest_kinetic_energy_fraction_entry);

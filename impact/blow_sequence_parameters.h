@@ -46,6 +46,23 @@ namespace penetrator::impact
      */
     bool settling_mass_scaling = false;
     double settling_damping_ratio = 0.5;  ///< the penetrator's damper over critical, (0, inf)
+    /**
+     * How a damped blow reaches its rest once the penetration is over: by
+     * the damped settling (stepping), or by a static solve of the
+     * equilibrium of the current configuration
+     * (solver::ExplicitDynamics::solve_static_rest), which falls back to the
+     * damped settling from the same state when it does not converge.
+     */
+    enum class Rest
+    {
+      damped_settling,
+      static_solve
+    };
+    Rest rest = Rest::damped_settling;
+    /// The static solve's tolerance on the forces, relative to the blow's peak force and the weight, (0, 1).
+    double rest_tolerance = 3e-3;
+    /// The static solve's Newton iterations before it gives up, >= 1.
+    unsigned int rest_maximum_iterations = 200;
     /// Whether the penetration goes on through the re-landings that still yield the soil (false: first stop).
     bool penetration_through_relandings = false;
     /// Plastic work of a descent, over W, below which a re-landing counts as elastic, (0, 1).

@@ -125,6 +125,22 @@ namespace penetrator::impact
         parameters.soil.interface_friction_angle, parameters.engine.cfl_safety_factor, body, state);
   }
 
+  const char *to_string(const RestMethod method)
+  {
+    switch (method)
+      {
+      case RestMethod::full_dynamics:
+        return "full dynamics";
+      case RestMethod::damped_settling:
+        return "damped settling";
+      case RestMethod::static_solve:
+        return "static solve";
+      case RestMethod::damped_settling_after_static_solve:
+        return "damped settling after static solve";
+      }
+    return "unknown";
+  }
+
   template <int dim>
   double PenetrationModel<dim>::settling_body_damping() const
   {
@@ -263,6 +279,49 @@ namespace penetrator::impact
           inertia_scaled = true;
         }
     };
+    // Rest = static solve: the equilibrium of the configuration at the end
+    // of the penetration, in place of the damped settling; the damped
+    // settling from the same state when it fails.
+    phases.rest_method = sequence.settling == BlowSequenceParameters::Settling::damped
+                             ? RestMethod::damped_settling
+                             : RestMethod::full_dynamics;
+    std::string rest_failure;
+    double rest_closure = 0.0;
+    const auto rest_by_static_solve = [&] {
+      if (sequence.rest != BlowSequenceParameters::Rest::static_solve)
+        return false;
+      solver::StaticRestControls controls;
+      controls.tolerance = sequence.rest_tolerance;
+      controls.maximum_iterations = sequence.rest_maximum_iterations;
+      controls.body_weight = whole_body_share() * parameters.penetrator.mass * weight_gravity;
+      controls.reference_force = std::max({peak_force, controls.body_weight, 1e-300});
+      const solver::PenetrationEnergyTerms before_rest = energy_totals().terms;
+      const solver::StaticRestReport report = soil->solve_static_rest(contact.get(), controls);
+      phases.rest_iterations = report.iterations;
+      phases.rest_wall_time = report.wall_time;
+      if (!report.converged)
+        {
+          phases.rest_method = RestMethod::damped_settling_after_static_solve;
+          rest_failure = report.failure;
+          return false;
+        }
+      // The solve has no path in time: what it takes out is what closes the
+      // balance between the state at the first stop and the rest, every
+      // other term (the stored energies from the stresses and springs, the
+      // plastic work and friction of the return, gravity) booked as in a
+      // step. The solve's pseudo step books the kinetic energy and the
+      // trapezoidal work of the unbalanced forces as damping; the rest,
+      // what one large increment's trapezoidal rule leaves open (nodes that
+      // leave the contact within it, the nodal against the material work),
+      // is rest_closure.
+      const solver::PenetrationEnergyTerms after_rest = energy_totals().terms;
+      rest_closure = whole * (after_rest.residual() - before_rest.residual());
+      phases.rest_method = RestMethod::static_solve;
+      phases.rest_residual = report.final_residual;
+      phases.rest_energy = whole * (after_rest.damping - before_rest.damping) + rest_closure;
+      return true;
+    };
+
     if (settling_only)
       start_damped_settling();
     for (;;)
@@ -312,7 +371,11 @@ namespace penetrator::impact
             phases.penetration_steps = steps;
             phases.penetration_time = soil->time() - start_time + flight_time;
             if (rules.damped_settling())
-              start_damped_settling();
+              {
+                if (rest_by_static_solve())
+                  break;
+                start_damped_settling();
+              }
           }
         // A rebounding penetrator flies clear of a soil at rest: its flight is
         // exact without stepping the soil (PenetratorContact::fly_freely).
@@ -390,7 +453,9 @@ namespace penetrator::impact
     record.impact_energy = whole * (a.input - b.input);
     record.plastic_work = whole * (a.plastic - b.plastic);
     record.viscous_work = whole * (a.viscous - b.viscous);
-    record.damping_work = whole * (a.damping - b.damping);
+    // The static solve's share is its own column (rest_energy).
+    record.damping_work = whole * (a.damping - b.damping) - (phases.rest_energy - rest_closure);
+    record.rest_failure = rest_failure;
     record.phases = phases;
     record.friction_work = whole * (a.friction - b.friction);
     record.contact_correction_work = whole * (a.contact_correction - b.contact_correction);
@@ -398,7 +463,7 @@ namespace penetrator::impact
     record.elastic_energy_change = whole * (a.stored - b.stored);
     record.kinetic_energy_change = whole * (a.kinetic - b.kinetic);
     record.gravity_work = whole * (a.gravity - b.gravity);
-    record.energy_residual = whole * (a.residual() - b.residual());
+    record.energy_residual = whole * (a.residual() - b.residual()) - rest_closure;
     record.rod_work = whole * (earlier_rod_work + after.rod_work - segment_start.rod_work);
     record.peak_rod_force = whole * peak_rod_force;
     record.peak_lateral_force = whole * peak_lateral_force;

@@ -23,6 +23,19 @@ namespace penetrator::impact
    * Rebound flights of a penetrator clear of a quiet soil are not stepped
    * (flight_time; included in the phases' times).
    */
+  /** How a blow came to rest (the rest_method column of depth_vs_impact.csv, to_string()). */
+  enum class RestMethod : std::uint8_t
+  {
+    full_dynamics,   ///< Blow sequence/Settling = full dynamics
+    damped_settling, ///< Blow sequence/Rest = damped settling
+    static_solve,    ///< Blow sequence/Rest = static solve, converged
+    /// Rest = static solve did not converge: the damped settling from the same state
+    damped_settling_after_static_solve
+  };
+
+  /// "full dynamics", "damped settling", "static solve", "damped settling after static solve".
+  const char *to_string(RestMethod method);
+
   struct BlowPhases
   {
     /// The penetrator's stops (velocity reversals from down to up) in the penetration.
@@ -33,6 +46,14 @@ namespace penetrator::impact
     unsigned int settling_steps = 0;
     double settling_time = 0.0; ///< s, stepped
     double flight_time = 0.0;   ///< s, ballistic, not stepped
+    RestMethod rest_method = RestMethod::damped_settling;
+    /// The static solve's Newton iterations (those of a failed solve too), 0 without one.
+    unsigned int rest_iterations = 0;
+    /// Its largest free nodal force at the end over the blow's larger of peak force and weight.
+    double rest_residual = 0.0;
+    /// The energy the converged static solve took out (kinetic energy and unbalanced work), J.
+    double rest_energy = 0.0;
+    double rest_wall_time = 0.0; ///< s, of the static solve (converged or not)
   };
 
   /**
@@ -90,6 +111,8 @@ namespace penetrator::impact
      */
     double peak_lateral_force = 0.0;
     double lateral_offset = 0.0; ///< the penetrator's axis from the soil's (x) at rest, m
+    /// Why the static solve failed, one sentence for the run log (empty otherwise; not in the checkpoint).
+    std::string rest_failure;
   };
 
   /**

@@ -10,6 +10,7 @@ add_project_library(solver
     explicit_dynamics_output.cc
     explicit_dynamics_parameters.cc
     explicit_dynamics_setup.cc
+    explicit_dynamics_static_rest.cc
     penetrator_contact.cc
     penetrator_contact_checkpoint.cc
     penetrator_contact_kinematic.cc

@@ -4,6 +4,7 @@
 #include "materials/mohr_coulomb_parameters.h"
 #include "solver/energy_balance.h"
 #include "solver/explicit_dynamics_parameters.h"
+#include "solver/static_rest.h"
 
 #include <array>
 #include <deal.II/base/array_view.h>
@@ -207,6 +208,40 @@ namespace penetrator::solver
     void advance();
     /// One explicit step of the given length (s); it must not exceed the stable one.
     void advance(double time_step);
+    /** @} */
+
+    /**
+     * @name The static rest
+     * Implemented in solver/explicit_dynamics_static_rest.cc.
+     * @{
+     */
+    /**
+     * Takes the soil (and, through @p coupling, a rigid body in contact with
+     * it) from the current state to the static equilibrium of the current
+     * configuration, in place of a damped settling: modified Newton
+     * iterations with a line search on the displacement increment from the
+     * current state (and the body's axial position), each residual evaluated
+     * by one quasi-static pseudo step of the stable step's length from the
+     * current state: the Mohr-Coulomb return over the whole increment with
+     * the step's kinematics (mean dilatation, objective rate), gravity, the
+     * held load, the supports and far-field springs, the contact; no
+     * inertia, bulk viscosity or dashpots. The tangent is the elastic
+     * stiffness of the current configuration (B-bar with mean dilatation),
+     * the far-field springs and the contact's blocks, the body eliminated by
+     * its Schur complement; its linear systems are solved by conjugate
+     * gradients with Trilinos ML's algebraic multigrid.
+     *
+     * On convergence the state is the equilibrium, at rest; the soil's
+     * kinetic energy and the work of the unbalanced forces over the
+     * increment are booked as EnergyBalance::damping_work (the body's by the
+     * coupling), so that the audit stays closed. Without convergence (the
+     * iteration limit, a diverging residual, a line search that finds no
+     * decrease with a fresh tangent, an element turned inside out in every
+     * trial) the state is restored to the one at the call, bit for bit, and
+     * the report says why. Needs no local damping, no drive and no inertial
+     * density floor (std::logic_error). Collective.
+     */
+    StaticRestReport solve_static_rest(StaticRestCoupling<dim> *coupling, const StaticRestControls &controls);
     /** @} */
 
     /**

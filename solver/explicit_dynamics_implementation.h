@@ -24,6 +24,16 @@
 #include <utility>
 #include <vector>
 
+namespace dealii
+{
+  template <typename number>
+  class AffineConstraints;
+  namespace TrilinosWrappers
+  {
+    class SparseMatrix;
+  }
+} // namespace dealii
+
 namespace penetrator::solver
 {
   namespace explicit_dynamics_detail
@@ -196,6 +206,38 @@ namespace penetrator::solver
       const SymmetricTensor<2, 3> shear_part = deviator(stress);
       return 0.5 * (mean * mean / bulk_modulus + shear_part * shear_part / (2.0 * shear_modulus));
     }
+    /** @} */
+
+    /**
+     * @name The static rest's pseudo step
+     * Implemented in solver/explicit_dynamics_static_rest.cc.
+     * @{
+     */
+    /**
+     * One quasi-static pseudo step of length @p pseudo_step (s): the free
+     * dofs move by @p increment (per owned dof, m), the material is updated
+     * over it, the forces are assembled at the new configuration without
+     * bulk viscosity; then the soil is at rest, and its kinetic energy before
+     * the step plus the trapezoidal work of the unbalanced nodal forces over
+     * the increment are booked as damping work.
+     */
+    void take_static_increment(const std::vector<double> &increment, double pseudo_step);
+    /// Unbalanced force on owned dof i at the last step (N), from the forces it kept; 0 at a held dof.
+    double unbalanced_force(const unsigned int i) const
+    {
+      return constrained[i] ? 0.0
+                            : previous_external_force[i] + support_force[i] + previous_spring_force[i] +
+                                  gravity_force[i] + held_load[i] - previous_internal_force[i];
+    }
+    /**
+     * Adds the elastic stiffness of the current configuration (N/m; B-bar
+     * with mean dilatation, the hoop strain in axisymmetry) of this rank's
+     * cells to @p matrix, the held dofs as the homogeneous @p constraints.
+     */
+    void assemble_elastic_tangent(TrilinosWrappers::SparseMatrix &matrix,
+                                  const AffineConstraints<double> &constraints);
+    /// Set during a pseudo step: the bulk viscosity is off.
+    bool quasi_static = false;
     /** @} */
 
     /**

@@ -273,7 +273,7 @@ namespace penetrator::solver
     viscosity.wave_speed = std::sqrt(p_wave_modulus / density);
     // Only in compression: the viscosity damps the ringing of shocks, not
     // the unloading behind them.
-    if (time_step > 0.0 && volumetric < 0.0)
+    if (time_step > 0.0 && volumetric < 0.0 && !quasi_static)
       {
         const double rate = volumetric / time_step;
         const double length = step.length[q];
@@ -369,6 +369,11 @@ namespace penetrator::solver
     return {static_cast<AssemblyOutcome>(static_cast<int>(-smallest[0])), smallest[1]};
   }
 
+  // The static rest's tangent (explicit_dynamics_static_rest.cc) gathers cells too.
+  template void ExplicitDynamics<2>::Implementation::gather_cell(unsigned int, double,
+                                                                 ExplicitDynamics<2>::Implementation::CellStep &) const;
+  template void ExplicitDynamics<3>::Implementation::gather_cell(unsigned int, double,
+                                                                 ExplicitDynamics<3>::Implementation::CellStep &) const;
   template void ExplicitDynamics<2>::Implementation::assemble_internal_forces(double, bool);
   template void ExplicitDynamics<3>::Implementation::assemble_internal_forces(double, bool);
 } // namespace penetrator::solver

@@ -73,6 +73,9 @@ namespace penetrator::solver
     update_penalty();
     applied_stiffness = normal_stiffness;
     penetration.assign(masses.size(), 0.0);
+    touched.assign(masses.size(), Obstacle::none);
+    contact_normal.assign(masses.size(), Tensor<1, dim>());
+    sliding.assign(masses.size(), 0);
 
     body_energies.body_kinetic = body_energies.body_kinetic_input = body_kinetic(state.previous_time_step);
   }
@@ -283,7 +286,15 @@ namespace penetrator::solver
 
     m.last_positions = positions;
     const Tensor<1, dim> body_displacement = -m.state.position;
-    if (time_step > 0.0)
+    if (m.static_increment_pending)
+      {
+        // A static rest's pseudo step: the body moves as the solve says.
+        Tensor<1, dim> move;
+        move[dim - 1] = m.static_body_increment;
+        m.state.position += move;
+        m.state.velocity = time_step > 0.0 ? Tensor<1, dim>(move / time_step) : Tensor<1, dim>();
+      }
+    else if (time_step > 0.0)
       m.advance_body(time_step);
     const Tensor<1, dim> displacement = body_displacement + m.state.position;
 
@@ -323,6 +334,9 @@ namespace penetrator::solver
             const double cap = obstacle == Obstacle::guide_rod ? 0.0 : m.friction_coefficient * normal_force;
             const double trial_norm = trial.norm();
             Tensor<1, dim> tangential = trial;
+            m.touched[i] = obstacle;
+            m.contact_normal[i] = normal;
+            m.sliding[i] = trial_norm > cap;
             if (trial_norm > cap)
               {
                 tangential = (cap / trial_norm) * trial;
@@ -351,6 +365,7 @@ namespace penetrator::solver
         else
           {
             m.penetration[i] = 0.0;
+            m.touched[i] = Obstacle::none;
             // The stick spring of a node that lets go releases its energy: dissipated.
             m.local_friction += 0.5 * history.norm_square() / kt;
             history = Tensor<1, dim>();
@@ -399,6 +414,70 @@ namespace penetrator::solver
       m.state.previous_time_step = time_step;
     m.body_energies.body_kinetic = m.body_kinetic(time_step);
     m.last_time = time;
+  }
+
+  template <int dim>
+  void PenetratorContact<dim>::tangent_blocks(std::vector<Tensor<2, dim>> &blocks,
+                                              std::vector<char> &touches_body) const
+  {
+    const Implementation &m = *impl;
+    if (m.parameters.method != ContactParameters::Method::penalty)
+      throw std::logic_error("a static rest needs the penalty contact (Contact/Method = penalty)");
+    const unsigned int n_nodes = m.masses.size();
+    blocks.assign(n_nodes, Tensor<2, dim>());
+    touches_body.assign(n_nodes, 0);
+    for (unsigned int i = 0; i < n_nodes; ++i)
+      {
+        if (m.touched[i] == Obstacle::none)
+          continue;
+        const double kn = m.normal_stiffness[i];
+        const double kt = m.parameters.tangential_penalty_ratio * kn;
+        const Tensor<1, dim> &n = m.contact_normal[i];
+        const bool sticks = m.touched[i] == Obstacle::penetrator && !m.sliding[i];
+        for (unsigned int a = 0; a < dim; ++a)
+          for (unsigned int b = 0; b < dim; ++b)
+            blocks[i][a][b] = kn * n[a] * n[b] + (sticks ? kt * ((a == b ? 1.0 : 0.0) - n[a] * n[b]) : 0.0);
+        touches_body[i] = m.touched[i] == Obstacle::penetrator;
+      }
+  }
+
+  template <int dim>
+  bool PenetratorContact<dim>::body_is_free_along_axis() const
+  {
+    return impl->body.free_directions == RigidBody<dim>::axis_only() && !impl->velocity_prescribed;
+  }
+
+  template <int dim>
+  double PenetratorContact<dim>::body_unbalanced_force() const
+  {
+    return impl->force_on_body[dim - 1] - impl->body.mass * impl->body.gravity;
+  }
+
+  template <int dim>
+  void PenetratorContact<dim>::prepare_static_increment(const double body_increment)
+  {
+    Implementation &m = *impl;
+    m.static_increment_pending = true;
+    m.static_body_increment = body_increment;
+    m.kinetic_before_static_increment = m.body_energies.body_kinetic;
+    m.force_before_static_increment = m.force_on_body;
+  }
+
+  template <int dim>
+  void PenetratorContact<dim>::finish_static_increment()
+  {
+    Implementation &m = *impl;
+    m.static_increment_pending = false;
+    // The body's kinetic energy and the work of its unbalanced force would
+    // move it in a dynamic step; at rest they are taken out.
+    const double move = m.static_body_increment;
+    m.body_energies.body_damping_work +=
+        m.kinetic_before_static_increment +
+        0.5 * (m.force_before_static_increment[dim - 1] + m.force_on_body[dim - 1]) * move -
+        m.body.mass * m.body.gravity * move;
+    m.state.velocity = Tensor<1, dim>();
+    m.state.acceleration = Tensor<1, dim>();
+    m.body_energies.body_kinetic = 0.0;
   }
 
   template struct RigidBody<2>;

@@ -2,6 +2,7 @@
 
 #include "solver/contact_parameters.h"
 #include "solver/explicit_dynamics.h"
+#include "solver/static_rest.h"
 
 #include <array>
 #include <deal.II/base/point.h>
@@ -170,7 +171,7 @@ namespace penetrator::solver
    * rank of the communicator; apply() is collective through engine.advance().
    */
   template <int dim>
-  class PenetratorContact
+  class PenetratorContact : public StaticRestCoupling<dim>
   {
   public:
     /**
@@ -307,7 +308,7 @@ namespace penetrator::solver
      * force on the body. Not collective: each rank its own stream, beside the
      * engine's (ExplicitDynamics::save_state()).
      */
-    void save_state(std::ostream &out) const;
+    void save_state(std::ostream &out) const override;
     /**
      * Restores what save_state() wrote, so that the contact continues bit for
      * bit. Make this contact on the engine that is then loaded from the same
@@ -317,7 +318,24 @@ namespace penetrator::solver
      * or version, a truncated or corrupted one, or one written for another
      * setup.
      */
-    void load_state(std::istream &in);
+    void load_state(std::istream &in) override;
+
+    /**
+     * @name The contact in a static rest (StaticRestCoupling)
+     * Implemented in solver/penetrator_contact.cc. The penalty method only:
+     * a node in contact contributes k_n n n^T, and k_t (I - n n^T) while it
+     * sticks to the penetrator (the rod is frictionless); the body's axial
+     * position is an unknown when it moves along the axis only and is not
+     * driven.
+     * @{
+     */
+    void tangent_blocks(std::vector<dealii::Tensor<2, dim>> &blocks,
+                        std::vector<char> &touches_body) const override;
+    bool body_is_free_along_axis() const override;
+    double body_unbalanced_force() const override;
+    void prepare_static_increment(double body_increment) override;
+    void finish_static_increment() override;
+    /** @} */
 
   private:
     /// The sizes and parameters a saved state must match.

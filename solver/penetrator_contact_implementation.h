@@ -146,6 +146,20 @@ namespace penetrator::solver
     /// The body's terms, the same on every rank.
     ContactEnergies body_energies;
 
+    /// Per owned node at the last step (penalty): the obstacle it touched, its outward normal, whether it slid.
+    std::vector<Obstacle> touched;
+    std::vector<Tensor<1, dim>> contact_normal;
+    std::vector<char> sliding;
+    /**
+     * Between prepare_static_increment() and finish_static_increment(): the
+     * body's axial move in the pseudo step, and its kinetic energy and the
+     * contact force on it before.
+     */
+    bool static_increment_pending = false;
+    double static_body_increment = 0.0;
+    double kinetic_before_static_increment = 0.0;
+    Tensor<1, dim> force_before_static_increment;
+
     /// Set by prescribe_axial_velocity(): the body moves at its velocity whatever the force.
     bool velocity_prescribed = false;
     /// The force on the body at the previous step, for the drive's midpoint-rule work.

@@ -42,3 +42,7 @@ add_gtest(golden_curve_test SOURCES golden_curve_test.cc DEPENDS GTest::gtest_ma
   LABELS integration TIMEOUT 300)
 use_penetrator_executable(golden_curve_test)
 set_tests_properties(golden_curve_test PROPERTIES PROCESSORS 2)
+
+add_gtest(static_rest_run_test SOURCES static_rest_run_test.cc DEPENDS GTest::gtest_main
+  LABELS integration TIMEOUT 300)
+use_penetrator_executable(static_rest_run_test)

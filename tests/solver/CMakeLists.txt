@@ -63,3 +63,4 @@ add_test(NAME penetration_3d_study_test
 set_tests_properties(penetration_3d_study_test PROPERTIES
   LABELS study TIMEOUT 3600 PROCESSORS 2 ENVIRONMENT "${PENETRATOR_TEST_ENVIRONMENT}")
 add_gtest(contact_flight_3d_test SOURCES contact_flight_3d_test.cc DEPENDS solver solver_test_main LABELS unit)
+add_gtest(static_rest_test SOURCES static_rest_test.cc DEPENDS solver solver_test_main LABELS unit)

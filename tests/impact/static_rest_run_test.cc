@@ -1,0 +1,97 @@
+// Blow sequence/Rest = static solve on the coarse case
+// (parameter_files/coarse_five_blows.prm), 3 blows, as a user runs it.
+// - Every blow comes to rest by the static solve (rest_method), its audit
+//   closed: |energy_residual_J| <= 1e-3 J (of W = 1 J), the bound of the
+//   blows' time discretisation (docs/finite_element_model.md, Energy audit);
+//   the static solve's share is booked as rest_energy_J.
+// - Oracle of the depth: the same blows with the damped settling. Measured
+//   (docs/measurements.md, The static rest): the static rest of blow 1 is
+//   0.13 mm shallower (the soil's kinetic energy at the first stop no longer
+//   drives plastic flow in the settling), 0.5 % of the depth, and after 10
+//   blows 0.67 % (39.37 against 39.64 mm); tolerance 1 % after 3 blows.
+// - A solve that cannot converge (Rest solve maximum iterations = 1, planted)
+//   falls back to the damped settling from the same state, says so in the
+//   log, and the run goes on to its last blow with the damped settling's
+//   curve.
+
+#include "tests/support/penetrator_run_support.h"
+
+#include <cmath>
+
+namespace
+{
+  using penetrator::testing::read;
+  using penetrator::testing::read_table;
+  using penetrator::testing::RunResult;
+  using penetrator::testing::Table;
+
+  const std::string coarse_file =
+      std::string(PENETRATOR_SOURCE_DIR) + "/parameter_files/coarse_five_blows.prm";
+  const std::string three_blows = "subsection Impacts\nset Number of impacts = 3\nend\n";
+  const std::string static_rest = "subsection Blow sequence\nset Rest = static solve\nend\n";
+  const std::string static_rest_one_iteration =
+      "subsection Blow sequence\nset Rest = static solve\nset Rest solve maximum iterations = 1\nend\n";
+
+  class StaticRestRun : public penetrator::testing::PenetratorRun
+  {
+  protected:
+    RunResult run_coarse(const std::string &appended, const std::string &name)
+    {
+      return run_file(read(coarse_file) + "\n" + three_blows + appended, name, "");
+    }
+  };
+
+  TEST_F(StaticRestRun, BlowsRestByTheStaticSolveWithTheirAuditClosed)
+  {
+    const RunResult solved = run_coarse(static_rest, "static");
+    ASSERT_EQ(solved.exit_status, 0) << solved.standard_error;
+    const RunResult damped = run_coarse("", "damped");
+    ASSERT_EQ(damped.exit_status, 0) << damped.standard_error;
+
+    const Table blows = read_table(scratch / "static" / "depth_vs_impact.csv");
+    const Table reference = read_table(scratch / "damped" / "depth_vs_impact.csv");
+    ASSERT_EQ(blows.rows.size(), 4u);
+    ASSERT_EQ(reference.rows.size(), 4u);
+    for (unsigned int blow = 0; blow < blows.rows.size(); ++blow)
+      {
+        EXPECT_EQ(blows.text[blow].at("rest_method"), "static solve") << "blow " << blow;
+        EXPECT_EQ(reference.text[blow].at("rest_method"), "damped settling") << "blow " << blow;
+        EXPECT_GT(blows.rows[blow].at("rest_iterations"), 0.0);
+        EXPECT_LE(std::abs(blows.rows[blow].at("energy_residual_J")), 1e-3) << "blow " << blow;
+        // The static rest steps no settling; the damped one does.
+        EXPECT_EQ(blows.rows[blow].at("settling_steps"), 0.0);
+        EXPECT_GT(reference.rows[blow].at("settling_steps"), 0.0);
+      }
+    for (unsigned int blow = 1; blow < blows.rows.size(); ++blow)
+      EXPECT_GT(blows.rows[blow].at("rest_energy_J"), 0.0) << "blow " << blow;
+    const double depth = blows.rows.back().at("depth_m");
+    const double damped_depth = reference.rows.back().at("depth_m");
+    EXPECT_NEAR(depth / damped_depth, 1.0, 0.01) << depth << " against " << damped_depth << " m";
+  }
+
+  TEST_F(StaticRestRun, ASolveThatCannotConvergeFallsBackToTheDampedSettling)
+  {
+    const RunResult fallback = run_coarse(static_rest_one_iteration, "fallback");
+    ASSERT_EQ(fallback.exit_status, 0) << fallback.standard_error;
+    EXPECT_NE(fallback.standard_output.find("the static rest failed after 1 iterations, the blow came to rest "
+                                            "by the damped settling: no static equilibrium within 1 Newton "
+                                            "iterations"),
+              std::string::npos)
+        << fallback.standard_output;
+    const Table blows = read_table(scratch / "fallback" / "depth_vs_impact.csv");
+    ASSERT_EQ(blows.rows.size(), 4u);
+    for (unsigned int blow = 0; blow < blows.rows.size(); ++blow)
+      {
+        EXPECT_EQ(blows.text[blow].at("rest_method"), "damped settling after static solve") << "blow " << blow;
+        EXPECT_GT(blows.rows[blow].at("settling_steps"), 0.0);
+        EXPECT_EQ(blows.rows[blow].at("rest_energy_J"), 0.0);
+        EXPECT_LE(std::abs(blows.rows[blow].at("energy_residual_J")), 1e-3) << "blow " << blow;
+      }
+    // The failed solve left the state as it found it: the damped settling's curve, bit for bit.
+    const RunResult damped = run_coarse("", "damped");
+    ASSERT_EQ(damped.exit_status, 0) << damped.standard_error;
+    const Table reference = read_table(scratch / "damped" / "depth_vs_impact.csv");
+    for (unsigned int blow = 0; blow < blows.rows.size(); ++blow)
+      EXPECT_EQ(blows.text[blow].at("depth_m"), reference.text[blow].at("depth_m")) << "blow " << blow;
+  }
+} // namespace
