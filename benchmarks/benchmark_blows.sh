@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Benchmark of the finite-element blows: runs BLOWS blows (default 20) of a
 # parameter file (default: the reference case) on RANKS MPI ranks (default 2)
-# and prints the wall time and steps per blow, from the run's own progress
-# lines and depth_vs_impact.csv.
+# and prints the wall time and steps per blow, and with Blow sequence/Rest =
+# static solve the rest solves' iterations and time a blow, from the run's
+# own progress lines and depth_vs_impact.csv.
 #
 #   benchmarks/benchmark_blows.sh [parameter file] [blows] [ranks]
 set -euo pipefail
@@ -37,6 +38,16 @@ print(f"blows: {len(rows)} on {ranks} rank(s), {rows[0]['blow']}..{rows[-1]['blo
 print(f"wall time per blow: mean {sum(seconds) / len(seconds):.2f} s, max {max(seconds):.2f} s")
 print(f"steps per blow: mean {sum(steps) / len(steps):.0f} (penetration {sum(penetration) / len(penetration):.0f}, "
       f"settling {(sum(steps) - sum(penetration)) / len(steps):.0f})")
+rests = [r for r in rows if r["rest_method"] in ("static solve", "damped settling then static solve")]
+if rests:
+    iterations = [int(float(r["rest_iterations"])) for r in rests]
+    rest_seconds = [float(r["rest_wall_time_s"]) for r in rests]
+    print(f"static rests: {len(rests)} of {len(rows)} blows, iterations a blow mean {sum(iterations) / len(iterations):.1f} "
+          f"(max {max(iterations)}), time a blow mean {sum(rest_seconds) / len(rest_seconds):.2f} s "
+          f"(max {max(rest_seconds):.2f} s)")
+fallbacks = sum(r["rest_method"] == "damped settling after static solve" for r in rows)
+if fallbacks:
+    print(f"static rests that fell back to the damped settling: {fallbacks}")
 print(f"depth after blow {rows[-1]['blow']}: {float(rows[-1]['depth_m']) * 1e3:.3f} mm")
 print(f"whole run (mesh, settling under the weight, output): {end - start:.1f} s")
 PYTHON

@@ -55,12 +55,16 @@ namespace penetrator::impact
            << " ms) in " << duration_text(wall_seconds);
       // How far the soil has loosened: what sets the wave speed, and what Soil/Minimum density bounds.
       line << std::setprecision(0) << ", lowest density " << lowest_density << " kg/m^3";
-      if (record.phases.rest_method == RestMethod::static_solve)
+      if (record.phases.rest_method == RestMethod::static_solve ||
+          record.phases.rest_method == RestMethod::damped_settling_then_static_solve)
         line << ", static rest in " << record.phases.rest_iterations << " iterations ("
              << duration_text(record.phases.rest_wall_time) << ")";
       if (record.blow > 0 && record.blow < n_blows)
         line << ", about " << duration_text(seconds_left) << " left";
       log << line.str() << std::endl;
+      if (record.phases.rest_method == RestMethod::damped_settling && !record.rest_failure.empty())
+        log << "    the static solve after the damped settling failed after " << record.phases.rest_iterations
+            << " iterations, the blow keeps the damped settling's rest: " << record.rest_failure << std::endl;
       if (record.phases.rest_method == RestMethod::damped_settling_after_static_solve)
         log << "    the static rest failed after " << record.phases.rest_iterations
             << " iterations, the blow came to rest by the damped settling: " << record.rest_failure << std::endl;

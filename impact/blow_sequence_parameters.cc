@@ -20,6 +20,19 @@ namespace penetrator::impact
     const base::CheckedEntry rest_hold_time_entry{"Rest hold time", "s", base::positive()};
     const base::CheckedEntry maximum_blow_duration_entry{"Maximum blow duration", "s", base::positive()};
     const base::CheckedEntry sub_blow_frame_interval_entry{"Sub-blow frame interval", "s", base::positive()};
+    const char *rest_text(const BlowSequenceParameters::Rest rest)
+    {
+      switch (rest)
+        {
+        case BlowSequenceParameters::Rest::static_solve:
+          return "static solve";
+        case BlowSequenceParameters::Rest::damped_settling_then_static_solve:
+          return "damped settling then static solve";
+        case BlowSequenceParameters::Rest::damped_settling:
+          break;
+        }
+      return "damped settling";
+    }
   } // namespace
 
   void BlowSequenceParameters::declare_parameters(dealii::ParameterHandler &prm)
@@ -62,8 +75,8 @@ namespace penetrator::impact
         "penetrator on the soil's elastic stiffness. On the coarse case 0.5 settles fastest "
         "(about 2000 steps a blow, against 4000 at 1 and 5000 at 2, with depths within "
         "0.1 %); below it the penetrator bounces.");
-    prm.declare_entry("Rest", defaults.rest == Rest::static_solve ? "static solve" : "damped settling",
-                      dealii::Patterns::Selection("damped settling|static solve"),
+    prm.declare_entry("Rest", rest_text(defaults.rest),
+                      dealii::Patterns::Selection("damped settling|static solve|damped settling then static solve"),
                       "How a blow reaches its rest once its penetration is over, with Settling = damped. "
                       "'damped settling' steps the damped dynamics until the soil and the penetrator are "
                       "at rest. 'static solve' finds the static equilibrium of the configuration at the "
@@ -76,12 +89,15 @@ namespace penetrator::impact
                       "kinetic energy there was and the work of the unbalanced forces) is booked as "
                       "rest_energy_J. A solve that does not converge falls back to the damped settling "
                       "from the same state (rest_method in depth_vs_impact.csv, the reason in the log). "
-                      "Needs Contact/Method = penalty.");
+                      "'damped settling then static solve' settles damped to the rest test and then "
+                      "solves for the static equilibrium from there: a measure of how far the damped "
+                      "settling's rest is from equilibrium (the solve's move of the penetrator). "
+                      "Both static variants need Contact/Method = penalty.");
     base::declare_checked(prm, rest_tolerance_entry, defaults.rest_tolerance,
-                          "With Rest = static solve: the rest is found when every free nodal force is "
-                          "below this fraction of the larger of the blow's peak contact force and the "
-                          "penetrator's weight, and the penetrator's unbalanced force below this fraction "
-                          "of its weight.");
+                          "With Rest = static solve: the rest is found when every free nodal force and the "
+                          "penetrator's unbalanced force (contact force minus weight) are below this "
+                          "fraction of the larger of the blow's peak contact force and the penetrator's "
+                          "weight.");
     base::declare_bounded_integer(prm, "Rest solve maximum iterations", defaults.rest_maximum_iterations, 1,
                                   "With Rest = static solve: the Newton iterations after which the solve "
                                   "gives up and the blow falls back to the damped settling.");
@@ -146,7 +162,10 @@ namespace penetrator::impact
       settling_damping_factor = base::get_checked(blow_sequence, settling_damping_factor_entry);
       settling_damping_ratio = base::get_checked(blow_sequence, settling_damping_ratio_entry);
       settling_mass_scaling = prm.get_bool("Settling mass scaling");
-      rest = prm.get("Rest") == "static solve" ? Rest::static_solve : Rest::damped_settling;
+      const std::string rest_name = prm.get("Rest");
+      rest = rest_name == "static solve"      ? Rest::static_solve
+             : rest_name == "damped settling" ? Rest::damped_settling
+                                              : Rest::damped_settling_then_static_solve;
       rest_tolerance = base::get_checked(blow_sequence, rest_tolerance_entry);
       rest_maximum_iterations = prm.get_integer("Rest solve maximum iterations");
       penetration_through_relandings = prm.get("Penetration phase") == "plastic re-landings";

@@ -56,11 +56,13 @@ namespace penetrator::impact
     enum class Rest
     {
       damped_settling,
-      static_solve
+      static_solve,
+      /// The damped settling to its rest test, then the static solve from there (a check of that rest).
+      damped_settling_then_static_solve
     };
     Rest rest = Rest::damped_settling;
     /// The static solve's tolerance on the forces, relative to the blow's peak force and the weight, (0, 1).
-    double rest_tolerance = 3e-3;
+    double rest_tolerance = 1e-3;
     /// The static solve's Newton iterations before it gives up, >= 1.
     unsigned int rest_maximum_iterations = 200;
     /// Whether the penetration goes on through the re-landings that still yield the soil (false: first stop).

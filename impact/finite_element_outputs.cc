@@ -21,7 +21,7 @@ namespace penetrator::impact
              "peak_rod_force_N,bottom_displacement_m,bottom_drift_m,damping_work_J,first_stop_depth_m,"
              "stops,penetration_steps,penetration_time_s,settling_steps,settling_time_s,flight_time_s,"
              "contact_correction_J,peak_lateral_force_N,lateral_offset_m,rest_method,rest_iterations,"
-             "rest_residual,rest_energy_J,rest_wall_time_s\n";
+             "rest_residual,rest_energy_J,rest_wall_time_s,rest_depth_change_m\n";
       for (const BlowRecord &r : records)
         out << r.blow << ',' << r.depth << ',' << r.increment << ',' << r.peak_force << ',' << r.plastic_work
             << ',' << r.friction_work << ',' << r.absorbed << ',' << r.energy_residual << ','
@@ -34,8 +34,8 @@ namespace penetrator::impact
             << r.phases.settling_steps << ',' << r.phases.settling_time << ',' << r.phases.flight_time << ','
             << r.contact_correction_work << ',' << r.peak_lateral_force << ',' << r.lateral_offset << ','
             << to_string(r.phases.rest_method) << ',' << r.phases.rest_iterations << ','
-            << r.phases.rest_residual << ',' << r.phases.rest_energy << ',' << r.phases.rest_wall_time
-            << '\n';
+            << r.phases.rest_residual << ',' << r.phases.rest_energy << ',' << r.phases.rest_wall_time << ','
+            << r.phases.rest_depth_change << '\n';
     });
   }
 

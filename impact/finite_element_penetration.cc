@@ -137,6 +137,8 @@ namespace penetrator::impact
         return "static solve";
       case RestMethod::damped_settling_after_static_solve:
         return "damped settling after static solve";
+      case RestMethod::damped_settling_then_static_solve:
+        return "damped settling then static solve";
       }
     return "unknown";
   }
@@ -287,21 +289,21 @@ namespace penetrator::impact
                              : RestMethod::full_dynamics;
     std::string rest_failure;
     double rest_closure = 0.0;
-    const auto rest_by_static_solve = [&] {
-      if (sequence.rest != BlowSequenceParameters::Rest::static_solve)
-        return false;
+    // The static solve from the current state; @p after_settling: from the damped settling's rest.
+    const auto rest_by_static_solve = [&](const bool after_settling) {
       solver::StaticRestControls controls;
       controls.tolerance = sequence.rest_tolerance;
       controls.maximum_iterations = sequence.rest_maximum_iterations;
-      controls.body_weight = whole_body_share() * parameters.penetrator.mass * weight_gravity;
-      controls.reference_force = std::max({peak_force, controls.body_weight, 1e-300});
+      const double weight = whole_body_share() * parameters.penetrator.mass * weight_gravity;
+      controls.reference_force = std::max({peak_force, weight, 1e-300});
       const solver::PenetrationEnergyTerms before_rest = energy_totals().terms;
       const solver::StaticRestReport report = soil->solve_static_rest(contact.get(), controls);
       phases.rest_iterations = report.iterations;
       phases.rest_wall_time = report.wall_time;
       if (!report.converged)
         {
-          phases.rest_method = RestMethod::damped_settling_after_static_solve;
+          if (!after_settling)
+            phases.rest_method = RestMethod::damped_settling_after_static_solve;
           rest_failure = report.failure;
           return false;
         }
@@ -316,8 +318,10 @@ namespace penetrator::impact
       // is rest_closure.
       const solver::PenetrationEnergyTerms after_rest = energy_totals().terms;
       rest_closure = whole * (after_rest.residual() - before_rest.residual());
-      phases.rest_method = RestMethod::static_solve;
+      phases.rest_method =
+          after_settling ? RestMethod::damped_settling_then_static_solve : RestMethod::static_solve;
       phases.rest_residual = report.final_residual;
+      phases.rest_depth_change = -report.body_displacement;
       phases.rest_energy = whole * (after_rest.damping - before_rest.damping) + rest_closure;
       return true;
     };
@@ -372,7 +376,7 @@ namespace penetrator::impact
             phases.penetration_time = soil->time() - start_time + flight_time;
             if (rules.damped_settling())
               {
-                if (rest_by_static_solve())
+                if (sequence.rest == BlowSequenceParameters::Rest::static_solve && rest_by_static_solve(false))
                   break;
                 start_damped_settling();
               }
@@ -427,6 +431,9 @@ namespace penetrator::impact
         soil->set_inertial_density_floor(0.0);
         contact->update_penalty();
       }
+    if (sequence.rest == BlowSequenceParameters::Rest::damped_settling_then_static_solve && !settling_only &&
+        phases.rest_method == RestMethod::damped_settling)
+      rest_by_static_solve(true);
     if (rules.penetrating())
       {
         phases.penetration_steps = steps;

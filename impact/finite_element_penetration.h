@@ -30,10 +30,13 @@ namespace penetrator::impact
     damped_settling, ///< Blow sequence/Rest = damped settling
     static_solve,    ///< Blow sequence/Rest = static solve, converged
     /// Rest = static solve did not converge: the damped settling from the same state
-    damped_settling_after_static_solve
+    damped_settling_after_static_solve,
+    /// Rest = damped settling then static solve, its static solve converged
+    damped_settling_then_static_solve
   };
 
-  /// "full dynamics", "damped settling", "static solve", "damped settling after static solve".
+  /// "full dynamics", "damped settling", "static solve", "damped settling after static solve",
+  /// "damped settling then static solve".
   const char *to_string(RestMethod method);
 
   struct BlowPhases
@@ -54,6 +57,8 @@ namespace penetrator::impact
     /// The energy the converged static solve took out (kinetic energy and unbalanced work), J.
     double rest_energy = 0.0;
     double rest_wall_time = 0.0; ///< s, of the static solve (converged or not)
+    /// How much deeper the converged static solve put the penetrator (m; negative: it rose).
+    double rest_depth_change = 0.0;
   };
 
   /**

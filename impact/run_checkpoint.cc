@@ -22,12 +22,12 @@ namespace penetrator::impact
     // BlowRecord::contact_correction_work (the kinematic contact); 5: its
     // peak lateral force and lateral offset (the 3D half cylinder); 6:
     // RemeshRecord::within_blow (remeshes within a blow).
-    // 7: BlowPhases' static rest (rest_method, its iterations, residual, energy and wall time).
+    // 7: BlowPhases' static rest (rest_method, its iterations, residual, energy, wall time and depth change).
     constexpr std::uint32_t run_state_version = 7;
 
     // The records are saved field by field (visit_fields): a field added to them must be visited too.
     static_assert(
-        sizeof(BlowPhases) == 80 && sizeof(BlowRecord) == 312 && sizeof(RemeshRecord) == 512,
+        sizeof(BlowPhases) == 88 && sizeof(BlowRecord) == 320 && sizeof(RemeshRecord) == 520,
         "BlowRecord, BlowPhases or RemeshRecord changed: update visit_fields() in run_checkpoint.cc");
 
     /// Calls @p visit with every field of @p record, in a fixed order (Record may be const).
@@ -65,7 +65,8 @@ namespace penetrator::impact
                           &r.lateral_offset,
                           &r.phases.rest_residual,
                           &r.phases.rest_energy,
-                          &r.phases.rest_wall_time})
+                          &r.phases.rest_wall_time,
+                          &r.phases.rest_depth_change})
         visit(*value);
       for (auto *value : {&r.steps, &r.phases.stops, &r.phases.penetration_steps, &r.phases.settling_steps,
                           &r.phases.rest_iterations})
@@ -74,7 +75,7 @@ namespace penetrator::impact
       visit(rest_method);
       if constexpr (!std::is_const_v<Record>)
         {
-          if (rest_method > static_cast<std::uint8_t>(RestMethod::damped_settling_after_static_solve))
+          if (rest_method > static_cast<std::uint8_t>(RestMethod::damped_settling_then_static_solve))
             throw std::invalid_argument("a blow record names an unknown rest method " +
                                         std::to_string(rest_method));
           r.phases.rest_method = static_cast<RestMethod>(rest_method);

@@ -347,14 +347,15 @@ namespace penetrator::impact
     p.contact.parse_parameters(prm);
     p.contact.check_stability(p.engine.cfl_safety_factor);
     p.blow_sequence.parse_parameters(prm);
-    if (p.blow_sequence.rest == BlowSequenceParameters::Rest::static_solve)
+    if (p.blow_sequence.rest != BlowSequenceParameters::Rest::damped_settling)
       {
         if (p.contact.method != solver::ContactParameters::Method::penalty)
-          throw std::invalid_argument("Blow sequence/Rest = static solve needs Contact/Method = penalty (the "
+          throw std::invalid_argument("Blow sequence/Rest = " + std::string(p.blow_sequence.rest == BlowSequenceParameters::Rest::static_solve ? "static solve" : "damped settling then static solve") + " needs Contact/Method = penalty (the "
                                       "kinematic contact has no stiffness for the solve's tangent)");
         if (p.blow_sequence.settling != BlowSequenceParameters::Settling::damped)
-          throw std::invalid_argument("Blow sequence/Rest = static solve takes the place of the damped "
-                                      "settling: it needs Blow sequence/Settling = damped");
+          throw std::invalid_argument("Blow sequence/Rest = static solve and damped settling then static "
+                                      "solve take the place of the damped settling or finish it: they need "
+                                      "Blow sequence/Settling = damped");
       }
     if (p.blow_sequence.run_finite_element_model)
       check_finite_element_start(p);

@@ -230,12 +230,16 @@ namespace penetrator::solver
                                   gravity_force[i] + held_load[i] - previous_internal_force[i];
     }
     /**
-     * Adds the elastic stiffness of the current configuration (N/m; B-bar
-     * with mean dilatation, the hoop strain in axisymmetry) of this rank's
-     * cells to @p matrix, the held dofs as the homogeneous @p constraints.
+     * Adds the stiffness of this rank's cells on the current configuration
+     * (N/m; B-bar with mean dilatation, the hoop strain in axisymmetry) to
+     * @p matrix, the held dofs as the homogeneous @p constraints: the
+     * elastic one, or with @p increment (per local dof, ghosts updated, m)
+     * taken from @p start_states the Mohr-Coulomb return's consistent
+     * tangent where the points yield.
      */
-    void assemble_elastic_tangent(TrilinosWrappers::SparseMatrix &matrix,
-                                  const AffineConstraints<double> &constraints);
+    void assemble_tangent(TrilinosWrappers::SparseMatrix &matrix, const AffineConstraints<double> &constraints,
+                          const DistributedVector *increment = nullptr,
+                          const std::vector<materials::MaterialPointState> *start_states = nullptr);
     /// Set during a pseudo step: the bulk viscosity is off.
     bool quasi_static = false;
     /** @} */

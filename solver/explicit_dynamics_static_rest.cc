@@ -1,3 +1,4 @@
+#include "materials/objective_rotation.h"
 #include "solver/explicit_dynamics_implementation.h"
 
 #include <chrono>
@@ -10,6 +11,7 @@
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/solver_cg.h>
+#include <deal.II/lac/solver_gmres.h>
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/lac/trilinos_precondition.h>
@@ -117,6 +119,8 @@ namespace penetrator::solver
     bool with_body = false;
     double linear_tolerance = 1e-8;
     unsigned int linear_iterations = 0;
+    /// The consistent tangent of a non-associated flow is not symmetric: GMRES; the elastic one: CG.
+    bool symmetric = true;
 
     void solve(const TrilinosVector &rhs, TrilinosVector &solution)
     {
@@ -125,8 +129,16 @@ namespace penetrator::solver
       if (norm == 0.0)
         return;
       SolverControl control(std::max<unsigned int>(200, matrix.m() / 10), linear_tolerance * norm);
-      SolverCG<TrilinosVector> cg(control);
-      cg.solve(matrix, solution, rhs, multigrid);
+      if (symmetric)
+        {
+          SolverCG<TrilinosVector> cg(control);
+          cg.solve(matrix, solution, rhs, multigrid);
+        }
+      else
+        {
+          SolverGMRES<TrilinosVector> gmres(control, SolverGMRES<TrilinosVector>::AdditionalData(100));
+          gmres.solve(matrix, solution, rhs, multigrid);
+        }
       linear_iterations += control.last_step();
     }
   };
@@ -168,6 +180,12 @@ namespace penetrator::solver
     };
     const double pseudo_step = m.stable_step;
 
+    const double nodal_tolerance = controls.tolerance * controls.reference_force;
+    // The body's balance to the same force as a node's: the contact force on
+    // it is the sum of hundreds of nodal forces, each balanced to the
+    // nodal tolerance; over the body's stiffness on the soil (some 1e6 N/m
+    // in the reference case) it is a depth far below a blow's set.
+    const double body_tolerance = nodal_tolerance;
     const auto evaluate = [&](const std::vector<double> &increment, const double body_increment) {
       Evaluation e;
       restore_start();
@@ -200,9 +218,7 @@ namespace penetrator::solver
       return e;
     };
     const auto converged = [&](const Evaluation &e) {
-      return e.largest <= controls.tolerance * controls.reference_force &&
-             std::abs(e.body) <= controls.tolerance * (controls.body_weight > 0.0 ? controls.body_weight
-                                                                                  : controls.reference_force);
+      return e.largest <= nodal_tolerance && std::abs(e.body) <= body_tolerance;
     };
 
     // The dofs of this rank's cells, with the held ones as homogeneous constraints.
@@ -228,13 +244,28 @@ namespace penetrator::solver
                                                active);
 
     std::unique_ptr<StaticRestTangent<dim>> tangent;
+    // The consistent tangent, assembled anew every iteration, until a linear
+    // solve on it fails; then the elastic one.
+    bool consistent = controls.consistent_tangent;
+    const std::vector<materials::MaterialPointState> start_states = m.states;
+    std::vector<double> total(m.n_owned_dofs, 0.0), step;
     const auto assemble_tangent = [&] {
       tangent = std::make_unique<StaticRestTangent<dim>>();
       StaticRestTangent<dim> &t = *tangent;
       t.linear_tolerance = controls.linear_tolerance;
       t.owned = partitioner.locally_owned_range();
       t.matrix.reinit(t.owned, t.owned, pattern, m.communicator);
-      m.assemble_elastic_tangent(t.matrix, constraints);
+      t.symmetric = !consistent;
+      if (consistent)
+        {
+          typename Implementation::DistributedVector increment(m.partitioner);
+          for (unsigned int i = 0; i < m.n_owned_dofs; ++i)
+            increment.local_element(i) = total[i];
+          increment.update_ghost_values();
+          m.assemble_tangent(t.matrix, constraints, &increment, &start_states);
+        }
+      else
+        m.assemble_tangent(t.matrix, constraints);
 
       // The far-field springs and the contact, node by node.
       FullMatrix<double> block(dim, dim);
@@ -326,7 +357,6 @@ namespace penetrator::solver
       return report;
     };
 
-    std::vector<double> total(m.n_owned_dofs, 0.0), step;
     double body_total = 0.0, body_step = 0.0;
     Evaluation current = evaluate(total, 0.0);
     if (!current.valid)
@@ -335,6 +365,8 @@ namespace penetrator::solver
     const double initial_norm = current.norm;
     unsigned int linear_iterations = 0;
     bool fresh_tangent = false;
+    constexpr unsigned int maximum_relaxed_steps = 5;
+    unsigned int relaxed_steps = 0;
     // Anderson's history: the latest changes of the iterate (the soil's
     // increment with the body's position last) and of the direction.
     constexpr unsigned int anderson_depth = 8;
@@ -368,7 +400,18 @@ namespace penetrator::solver
             if (with_body && !tangent->with_body)
               return fail("the penetrator touches no soil: it has no static rest");
           }
-        direction(current, step, body_step);
+        try
+          {
+            direction(current, step, body_step);
+          }
+        catch (const SolverControl::NoConvergence &)
+          {
+            if (!consistent)
+              return fail("the linear solve of the elastic tangent did not converge");
+            consistent = false;
+            tangent.reset();
+            continue;
+          }
         ++report.iterations;
 
         // Anderson's acceleration of the fixed-point map x -> x + P R(x) of
@@ -447,8 +490,40 @@ namespace penetrator::solver
           {
             x_changes.clear();
             f_changes.clear();
-            for (unsigned int halving = 0; halving < 6 && !accepted; ++halving, fraction *= 0.5)
+            for (unsigned int halving = 0; halving < 12 && !accepted; ++halving, fraction *= 0.5)
               accepted = try_step(f, fraction);
+          }
+        if (!accepted && consistent && relaxed_steps < maximum_relaxed_steps)
+          {
+            // A watchdog step: the full Newton step even though the norm rises
+            // (a node that enters or leaves the contact within it), a few
+            // times a solve; the iteration limit bounds any cycling.
+            fraction = 1.0;
+            std::vector<double> candidate = total;
+            for (unsigned int i = 0; i < m.n_owned_dofs; ++i)
+              candidate[i] += step[i];
+            trial = evaluate(candidate, body_total + body_step);
+            if (trial.valid && trial.norm < 10.0 * current.norm)
+              {
+                total = std::move(candidate);
+                body_total += body_step;
+                accepted = true;
+                ++relaxed_steps;
+              }
+          }
+        if (!accepted && consistent)
+          {
+            // The contact's active set changes within the Newton step, which
+            // the tangent of the current one does not see: on with the
+            // elastic tangent and Anderson's acceleration from the accepted iterate.
+            consistent = false;
+            current = evaluate(total, body_total);
+            linear_iterations += tangent->linear_iterations;
+            tangent.reset();
+            previous_x.clear();
+            x_changes.clear();
+            f_changes.clear();
+            continue;
           }
         if (!accepted)
           {
@@ -468,7 +543,7 @@ namespace penetrator::solver
         const double ratio = trial.norm / current.norm;
         current = std::move(trial);
         fresh_tangent = false;
-        if (ratio > controls.tangent_refresh_ratio && !converged(current))
+        if ((consistent || ratio > controls.tangent_refresh_ratio) && !converged(current))
           {
             linear_iterations += tangent->linear_iterations;
             tangent.reset();
@@ -487,18 +562,30 @@ namespace penetrator::solver
   }
 
   template <int dim>
-  void ExplicitDynamics<dim>::Implementation::assemble_elastic_tangent(TrilinosWrappers::SparseMatrix &matrix,
-                                                                       const AffineConstraints<double> &constraints)
+  void ExplicitDynamics<dim>::Implementation::assemble_tangent(
+      TrilinosWrappers::SparseMatrix &matrix, const AffineConstraints<double> &constraints,
+      const DistributedVector *increment, const std::vector<materials::MaterialPointState> *start_states)
   {
-    // The isotropic elastic stiffness on the current configuration with the
-    // step's kinematics: the strain of each dof's shape function (with the
-    // hoop strain N / r), mean dilatation's cell-mean volumetric part.
+    // The strain of each dof's shape function on the current configuration
+    // with the step's kinematics (the hoop strain N / r, mean dilatation's
+    // cell-mean volumetric part), contracted with the isotropic elastic
+    // stiffness, or with @p increment from @p start_states with the
+    // Mohr-Coulomb return's consistent tangent at every point that yields
+    // (its rotation held), and a share of the elastic stiffness so that a
+    // cell whose points all sit at the apex still holds together.
+    constexpr double elastic_share = 0.01;
     const double lame = bulk_modulus - 2.0 / 3.0 * shear_modulus;
+    const auto elastic = [&](const SymmetricTensor<2, 3> &a, const SymmetricTensor<2, 3> &b) {
+      return lame * trace(a) * trace(b) + 2.0 * shear_modulus * (a * b);
+    };
     const unsigned int n_cells = cell_active_index.size();
     FullMatrix<double> cell_matrix(dofs_per_cell, dofs_per_cell);
     std::vector<types::global_dof_index> global_dofs(dofs_per_cell);
     std::array<std::array<SymmetricTensor<2, 3>, dofs_per_cell>, n_points> strain;
-    std::array<double, n_points> volume;
+    std::array<std::array<double, dofs_per_cell>, n_points> shape_value_over_radius{};
+    std::array<std::array<std::array<double, dim>, n_vertices>, n_points> gradients;
+    std::array<double, n_points> volume, radius;
+    SymmetricTensor<4, 3> consistent;
     for (unsigned int c = 0; c < n_cells; ++c)
       {
         CellStep step;
@@ -508,30 +595,35 @@ namespace penetrator::solver
         for (unsigned int q = 0; q < n_points; ++q)
           {
             double jacobian[dim][dim] = {}, inverse[dim][dim];
-            double radius = 0.0;
+            radius[q] = 0.0;
             for (unsigned int v = 0; v < n_vertices; ++v)
               {
-                radius += tables.value[q][v] * step.vertex_position[v][0];
+                radius[q] += tables.value[q][v] * step.vertex_position[v][0];
                 for (unsigned int i = 0; i < dim; ++i)
                   for (unsigned int j = 0; j < dim; ++j)
                     jacobian[i][j] += step.vertex_position[v][i] * tables.gradient[q][v][j];
               }
             const double det = invert<dim>(jacobian, inverse);
-            volume[q] = std::abs(det) * tables.weight * (axisymmetric ? 2.0 * numbers::PI * radius : 1.0);
+            volume[q] = std::abs(det) * tables.weight * (axisymmetric ? 2.0 * numbers::PI * radius[q] : 1.0);
             cell_volume += volume[q];
             for (unsigned int v = 0; v < n_vertices; ++v)
               {
-                double gradient[dim] = {};
                 for (unsigned int j = 0; j < dim; ++j)
-                  for (unsigned int k = 0; k < dim; ++k)
-                    gradient[j] += tables.gradient[q][v][k] * inverse[k][j];
+                  {
+                    gradients[q][v][j] = 0.0;
+                    for (unsigned int k = 0; k < dim; ++k)
+                      gradients[q][v][j] += tables.gradient[q][v][k] * inverse[k][j];
+                  }
                 for (unsigned int i = 0; i < dim; ++i)
                   {
                     SymmetricTensor<2, 3> e;
                     for (unsigned int j = 0; j < dim; ++j)
-                      e[i][j] += (i == j ? 1.0 : 0.5) * gradient[j];
+                      e[i][j] += (i == j ? 1.0 : 0.5) * gradients[q][v][j];
                     if (axisymmetric && i == 0)
-                      e[2][2] = tables.value[q][v] / radius;
+                      {
+                        shape_value_over_radius[q][v * dim] = tables.value[q][v] / radius[q];
+                        e[2][2] = shape_value_over_radius[q][v * dim];
+                      }
                     strain[q][v * dim + i] = e;
                     mean_volumetric[v * dim + i] += trace(e) * volume[q];
                   }
@@ -545,15 +637,63 @@ namespace penetrator::solver
                 for (unsigned int i = 0; i < 3; ++i)
                   strain[q][a][i][i] += shift;
               }
+
+        const unsigned int *dofs = &cell_dofs[c * dofs_per_cell];
         cell_matrix = 0.0;
         for (unsigned int q = 0; q < n_points; ++q)
-          for (unsigned int a = 0; a < dofs_per_cell; ++a)
+          {
+            bool yields = false;
+            if (increment != nullptr)
+              {
+                // The increment's gradient at the point as the step forms
+                // it (update_material_point), its mean dilatation included.
+                Tensor<2, 3> end_increment;
+                double volumetric = 0.0, mean = 0.0;
+                for (unsigned int a = 0; a < dofs_per_cell; ++a)
+                  {
+                    const double du = increment->local_element(dofs[a]);
+                    const unsigned int v = a / dim, i = a % dim;
+                    for (unsigned int j = 0; j < dim; ++j)
+                      end_increment[i][j] += du * gradients[q][v][j];
+                    if (axisymmetric && i == 0)
+                      end_increment[2][2] += du * shape_value_over_radius[q][a];
+                  }
+                volumetric = trace(end_increment);
+                for (unsigned int p = 0; p < n_points; ++p)
+                  {
+                    double volumetric_p = 0.0;
+                    for (unsigned int a = 0; a < dofs_per_cell; ++a)
+                      {
+                        const double du = increment->local_element(dofs[a]);
+                        const unsigned int v = a / dim, i = a % dim;
+                        volumetric_p += du * (gradients[p][v][i] + (axisymmetric && i == 0
+                                                                         ? shape_value_over_radius[p][a]
+                                                                         : 0.0));
+                      }
+                    mean += volumetric_p * volume[p];
+                  }
+                mean /= cell_volume;
+                if (parameters.mean_dilatation)
+                  for (unsigned int i = 0; i < 3; ++i)
+                    end_increment[i][i] += (mean - volumetric) / 3.0;
+                materials::MaterialPointState state = (*start_states)[c * n_points + q];
+                const materials::StressUpdateResult result =
+                    material.update(materials::midpoint_gradient_from_end(end_increment), state, consistent);
+                yields = result.return_type != materials::ReturnType::elastic;
+              }
             for (unsigned int b = 0; b < dofs_per_cell; ++b)
-              cell_matrix(a, b) += (lame * trace(strain[q][a]) * trace(strain[q][b]) +
-                                    2.0 * shear_modulus * (strain[q][a] * strain[q][b])) *
-                                   volume[q];
+              {
+                const SymmetricTensor<2, 3> response = yields ? SymmetricTensor<2, 3>(consistent * strain[q][b])
+                                                              : SymmetricTensor<2, 3>();
+                for (unsigned int a = 0; a < dofs_per_cell; ++a)
+                  cell_matrix(a, b) += (yields ? strain[q][a] * response + elastic_share *
+                                                                               elastic(strain[q][a], strain[q][b])
+                                               : elastic(strain[q][a], strain[q][b])) *
+                                       volume[q];
+              }
+          }
         for (unsigned int a = 0; a < dofs_per_cell; ++a)
-          global_dofs[a] = partitioner->local_to_global(cell_dofs[c * dofs_per_cell + a]);
+          global_dofs[a] = partitioner->local_to_global(dofs[a]);
         constraints.distribute_local_to_global(cell_matrix, global_dofs, matrix);
       }
   }

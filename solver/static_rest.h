@@ -15,18 +15,22 @@ namespace penetrator::solver
   struct StaticRestControls
   {
     /**
-     * Converged when every free nodal force is at most tolerance times
-     * reference_force and the body's unbalanced axial force at most
-     * tolerance times its weight (dimensionless, (0, 1)).
+     * Converged when every free nodal force and the body's unbalanced axial
+     * force are at most tolerance times reference_force (dimensionless,
+     * (0, 1)).
      */
     double tolerance = 1e-6;
     /// N: the scale of the nodal forces, e.g. the larger of the blow's peak contact force and the weight.
     double reference_force = 1.0;
-    /// The body's weight in the domain, N (0 without a body or without weight).
-    double body_weight = 0.0;
     /// Newton iterations (residual evaluations after the first), >= 1.
     unsigned int maximum_iterations = 50;
-    /// The tangent is assembled anew when an iteration reduces the residual by less than this ratio, (0, 1).
+    /**
+     * Whether the tangent takes the Mohr-Coulomb return's consistent tangent
+     * at the yielding points (assembled anew every iteration: Newton) or the
+     * elastic stiffness only (modified Newton with Anderson's acceleration).
+     */
+    bool consistent_tangent = true;
+    /// The elastic tangent is assembled anew when an iteration reduces the residual by less than this, (0, 1).
     double tangent_refresh_ratio = 0.9;
     /// The linear solves' tolerance relative to their right-hand side, (0, 1).
     double linear_tolerance = 1e-8;

@@ -13,6 +13,14 @@
 //   falls back to the damped settling from the same state, says so in the
 //   log, and the run goes on to its last blow with the damped settling's
 //   curve.
+// - 1 and 2 ranks: the solves' linear algebra differs with the partition, so
+//   the curves agree to the solve's tolerance, not to the bit. Measured on
+//   the coarse case over 10 blows: Rest solve tolerance 3e-3, 1e-3, 3e-4 and
+//   1e-4 give 39.545, 39.563, 39.556 and 39.557 mm, a scatter of 5e-4 of the
+//   depth; bound 1e-3 after 3 blows.
+// - A run with the static rest killed in a checkpoint and resumed ends as
+//   the uninterrupted one, bit for bit (the solve is deterministic on the same
+//   ranks).
 
 #include "tests/support/penetrator_run_support.h"
 
@@ -29,6 +37,7 @@ namespace
       std::string(PENETRATOR_SOURCE_DIR) + "/parameter_files/coarse_five_blows.prm";
   const std::string three_blows = "subsection Impacts\nset Number of impacts = 3\nend\n";
   const std::string static_rest = "subsection Blow sequence\nset Rest = static solve\nend\n";
+  const std::string two_ranks = std::string(MPIEXEC_EXECUTABLE) + " -np 2";
   const std::string static_rest_one_iteration =
       "subsection Blow sequence\nset Rest = static solve\nset Rest solve maximum iterations = 1\nend\n";
 
@@ -93,5 +102,40 @@ namespace
     const Table reference = read_table(scratch / "damped" / "depth_vs_impact.csv");
     for (unsigned int blow = 0; blow < blows.rows.size(); ++blow)
       EXPECT_EQ(blows.text[blow].at("depth_m"), reference.text[blow].at("depth_m")) << "blow " << blow;
+  }
+
+  TEST_F(StaticRestRun, OneAndTwoRanksAgreeToTheSolvesTolerance)
+  {
+    const RunResult one = run_coarse(static_rest, "one_rank");
+    ASSERT_EQ(one.exit_status, 0) << one.standard_error;
+    const RunResult two = run_file(read(coarse_file) + "\n" + three_blows + static_rest, "two_ranks", two_ranks);
+    ASSERT_EQ(two.exit_status, 0) << two.standard_error;
+    const Table a = read_table(scratch / "one_rank" / "depth_vs_impact.csv");
+    const Table b = read_table(scratch / "two_ranks" / "depth_vs_impact.csv");
+    ASSERT_EQ(a.rows.size(), b.rows.size());
+    for (unsigned int blow = 0; blow < a.rows.size(); ++blow)
+      {
+        EXPECT_EQ(b.text[blow].at("rest_method"), "static solve") << "blow " << blow;
+        EXPECT_NEAR(b.rows[blow].at("depth_m") / a.rows[blow].at("depth_m"), 1.0, 1e-3) << "blow " << blow;
+      }
+  }
+
+  TEST_F(StaticRestRun, KilledAndResumedEndsAsTheUninterruptedRun)
+  {
+    const std::string content = read(coarse_file) + "\n" + three_blows + static_rest;
+    const RunResult uninterrupted = run_file(content, "uninterrupted", two_ranks);
+    ASSERT_EQ(uninterrupted.exit_status, 0) << uninterrupted.standard_error;
+    const RunResult killed = run_file(content, "killed", "env PENETRATOR_KILL_DURING_CHECKPOINT=3 " + two_ranks);
+    ASSERT_NE(killed.exit_status, 0);
+    const RunResult resumed = run("--resume '" + (scratch / "killed").string() + "'", two_ranks);
+    ASSERT_EQ(resumed.exit_status, 0) << resumed.standard_error;
+    const Table a = read_table(scratch / "uninterrupted" / "depth_vs_impact.csv");
+    const Table b = read_table(scratch / "killed" / "depth_vs_impact.csv");
+    ASSERT_EQ(a.rows.size(), b.rows.size());
+    // All but the wall time of the solves.
+    for (unsigned int blow = 0; blow < a.rows.size(); ++blow)
+      for (const auto &[column, text] : a.text[blow])
+        if (column != "rest_wall_time_s")
+          EXPECT_EQ(b.text[blow].at(column), text) << column << ", blow " << blow;
   }
 } // namespace

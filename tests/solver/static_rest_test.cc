@@ -69,7 +69,7 @@ namespace
       surface = std::make_unique<geometry::RigidSurface<2>>(
           support::flat_punch_meridian(punch_radius * (1.0 + 0.5 / cells_under_punch), 0.05));
       ContactParameters contact_parameters;
-      contact_parameters.initial_penetration_tolerance = 2e-6;
+      contact_parameters.initial_penetration_tolerance = 1e-3; // every trial of the solve starts before the first check
       contact = std::make_unique<PenetratorContact<2>>(*engine, MPI_COMM_SELF, *surface, 0.0, contact_parameters,
                                                        0.0, parameters.cfl_safety_factor, punch, at_rest);
     }
@@ -79,7 +79,6 @@ namespace
       StaticRestControls c;
       c.tolerance = tolerance;
       c.reference_force = weight;
-      c.body_weight = weight;
       c.maximum_iterations = 100;
       return c;
     }
