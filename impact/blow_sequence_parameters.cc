@@ -14,6 +14,7 @@ namespace penetrator::impact
     const base::CheckedEntry elastic_relanding_fraction_entry{
         "Elastic re-landing fraction", "", {0.0, false, 1.0, false}};
     const base::CheckedEntry rest_tolerance_entry{"Rest solve tolerance", "", {0.0, false, 1.0, false}};
+    const base::CheckedEntry rest_solve_start_entry{"Rest solve start", "", {0.0, true, 1.0, true}};
     const base::CheckedEntry rest_velocity_entry{"Rest velocity", "m/s", base::positive()};
     const base::CheckedEntry rest_kinetic_energy_fraction_entry{
         "Rest kinetic energy fraction", "", {0.0, false, 1.0, false}};
@@ -98,6 +99,14 @@ namespace penetrator::impact
                           "penetrator's unbalanced force (contact force minus weight) are below this "
                           "fraction of the larger of the blow's peak contact force and the penetrator's "
                           "weight.");
+    base::declare_checked(prm, rest_solve_start_entry, defaults.rest_solve_start,
+                          "With Rest = static solve: when the static solve starts, as a fraction of W. The "
+                          "damped settling runs until the kinetic energy of the soil and the penetrator is "
+                          "below this fraction of W, then the static solve finds the rest from there; 1 "
+                          "starts it at the end of the penetration, without damped steps. The soil still "
+                          "moves at the first stop (about half of W on the reference case), and in the "
+                          "damped settling that motion does plastic work a static solve from the first stop "
+                          "leaves out (docs/measurements.md, The static rest).");
     base::declare_bounded_integer(prm, "Rest solve maximum iterations", defaults.rest_maximum_iterations, 1,
                                   "With Rest = static solve: the Newton iterations after which the solve "
                                   "gives up and the blow falls back to the damped settling.");
@@ -167,6 +176,7 @@ namespace penetrator::impact
              : rest_name == "damped settling" ? Rest::damped_settling
                                               : Rest::damped_settling_then_static_solve;
       rest_tolerance = base::get_checked(blow_sequence, rest_tolerance_entry);
+      rest_solve_start = base::get_checked(blow_sequence, rest_solve_start_entry);
       rest_maximum_iterations = prm.get_integer("Rest solve maximum iterations");
       penetration_through_relandings = prm.get("Penetration phase") == "plastic re-landings";
       elastic_relanding_fraction = base::get_checked(blow_sequence, elastic_relanding_fraction_entry);

@@ -63,6 +63,13 @@ namespace penetrator::impact
     Rest rest = Rest::damped_settling;
     /// The static solve's tolerance on the forces, relative to the blow's peak force and the weight, (0, 1).
     double rest_tolerance = 1e-3;
+    /**
+     * With Rest = static solve: the static solve starts once the damped
+     * settling has brought the soil's and the penetrator's kinetic energy
+     * below this fraction of W; 1 starts it at the end of the penetration,
+     * [0, 1].
+     */
+    double rest_solve_start = 0.03;
     /// The static solve's Newton iterations before it gives up, >= 1.
     unsigned int rest_maximum_iterations = 200;
     /// Whether the penetration goes on through the re-landings that still yield the soil (false: first stop).

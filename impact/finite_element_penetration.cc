@@ -326,6 +326,11 @@ namespace penetrator::impact
       return true;
     };
 
+    // Rest = static solve with Rest solve start < 1: the static solve once
+    // the damped settling has brought the kinetic energy below that fraction of W.
+    bool static_rest_pending = false;
+    const double static_rest_start_energy =
+        sequence.rest_solve_start * whole_body_share() * parameters.impacts.impact_energy;
     if (settling_only)
       start_damped_settling();
     for (;;)
@@ -376,8 +381,14 @@ namespace penetrator::impact
             phases.penetration_time = soil->time() - start_time + flight_time;
             if (rules.damped_settling())
               {
-                if (sequence.rest == BlowSequenceParameters::Rest::static_solve && rest_by_static_solve(false))
-                  break;
+                const bool static_rest = sequence.rest == BlowSequenceParameters::Rest::static_solve;
+                if (static_rest && sequence.rest_solve_start >= 1.0)
+                  {
+                    if (rest_by_static_solve(false))
+                      break;
+                  }
+                else
+                  static_rest_pending = static_rest;
                 start_damped_settling();
               }
           }
@@ -395,6 +406,23 @@ namespace penetrator::impact
             frame_writer(time_in_blow);
           }
 
+        if (static_rest_pending && kinetic_energy() < static_rest_start_energy)
+          {
+            // The damped settling has spent the soil's motion: the rest by the
+            // static solve from here, undamped; damped again if it fails.
+            static_rest_pending = false;
+            soil->set_local_damping(0.0);
+            contact->set_body_damping(0.0);
+            if (inertia_scaled)
+              {
+                soil->set_inertial_density_floor(0.0);
+                contact->update_penalty();
+                inertia_scaled = false;
+              }
+            if (rest_by_static_solve(false))
+              break;
+            start_damped_settling();
+          }
         if (rules.at_rest(steps, time_in_blow, contact->axial_velocity(), force,
                           [&] { return soil->energy_balance().kinetic; }))
           break;

@@ -156,7 +156,12 @@ namespace penetrator::solver
         throw std::logic_error("solve_static_rest: a driven engine has no static rest of its own");
 
     StaticRestReport report;
-    const bool with_body = coupling != nullptr && coupling->body_is_free_along_axis();
+    if (coupling != nullptr && !coupling->body_is_free_along_axis())
+      {
+        report.failure = "the penetrator moves sideways or is driven: its rest is not solved for";
+        return report;
+      }
+    const bool with_body = coupling != nullptr;
     std::string engine_start, coupling_start;
     {
       std::ostringstream out;
@@ -365,8 +370,8 @@ namespace penetrator::solver
     const double initial_norm = current.norm;
     unsigned int linear_iterations = 0;
     bool fresh_tangent = false;
-    constexpr unsigned int maximum_relaxed_steps = 5;
-    unsigned int relaxed_steps = 0;
+    constexpr unsigned int maximum_relaxed_steps = 5, maximum_returns_to_newton = 3;
+    unsigned int relaxed_steps = 0, returns_to_newton = 0;
     // Anderson's history: the latest changes of the iterate (the soil's
     // increment with the body's position last) and of the direction.
     constexpr unsigned int anderson_depth = 8;
@@ -527,6 +532,21 @@ namespace penetrator::solver
           }
         if (!accepted)
           {
+            if (fresh_tangent && returns_to_newton < maximum_returns_to_newton)
+              {
+                // The elastic tangent stalls too: Newton again from here, where
+                // the active set may have settled.
+                ++returns_to_newton;
+                consistent = true;
+                relaxed_steps = 0;
+                current = evaluate(total, body_total);
+                linear_iterations += tangent->linear_iterations;
+                tangent.reset();
+                previous_x.clear();
+                x_changes.clear();
+                f_changes.clear();
+                continue;
+              }
             if (fresh_tangent)
               return fail("the line search found no decrease of the residual along the Newton direction "
                           "with a fresh tangent (largest nodal force " +

@@ -29,16 +29,7 @@ namespace
   /// Cell sizes from 0 to domain_size: uniform under the punch, then growing geometrically by 20 %.
   std::vector<double> cell_sizes()
   {
-    const double fine = punch_radius / cells_under_punch;
-    std::vector<double> sizes(cells_under_punch, fine);
-    double end = punch_radius;
-    for (double size = 1.2 * fine; end + 1.5 * size < domain_size; size *= 1.2)
-      {
-        sizes.push_back(size);
-        end += size;
-      }
-    sizes.push_back(domain_size - end);
-    return sizes;
+    return support::punch_cell_sizes(punch_radius, domain_size, cells_under_punch);
   }
 } // namespace
 

@@ -68,6 +68,26 @@ namespace penetrator::solver::testing
   }
 
   /**
+   * Radial cell sizes of the flat-punch half-space from 0 to @p size (m):
+   * @p cells_under_punch uniform cells under the punch of radius @p radius,
+   * then growing geometrically by 20 %.
+   */
+  inline std::vector<double> punch_cell_sizes(const double radius, const double size,
+                                              const unsigned int cells_under_punch)
+  {
+    const double fine = radius / cells_under_punch;
+    std::vector<double> sizes(cells_under_punch, fine);
+    double end = radius;
+    for (double cell = 1.2 * fine; end + 1.5 * cell < size; cell *= 1.2)
+      {
+        sizes.push_back(cell);
+        end += cell;
+      }
+    sizes.push_back(size - end);
+    return sizes;
+  }
+
+  /**
    * The axisymmetric half-space of the punch tests: the square [0, size] x
    * [-size, 0] with the given radial cell sizes, mirrored downwards (fine at
    * the surface), the bottom fixed and the far side on rollers.
