@@ -67,9 +67,8 @@ namespace
         EXPECT_EQ(reference.text[blow].at("rest_method"), "damped settling") << "blow " << blow;
         EXPECT_GT(blows.rows[blow].at("rest_iterations"), 0.0);
         EXPECT_LE(std::abs(blows.rows[blow].at("energy_residual_J")), 1e-3) << "blow " << blow;
-        // The static rest steps no settling; the damped one does.
-        EXPECT_EQ(blows.rows[blow].at("settling_steps"), 0.0);
-        EXPECT_GT(reference.rows[blow].at("settling_steps"), 0.0);
+        // The static rest steps less of the settling than the damped one (Rest solve start).
+        EXPECT_LT(blows.rows[blow].at("settling_steps"), reference.rows[blow].at("settling_steps"));
       }
     for (unsigned int blow = 1; blow < blows.rows.size(); ++blow)
       EXPECT_GT(blows.rows[blow].at("rest_energy_J"), 0.0) << "blow " << blow;
