@@ -300,8 +300,8 @@ TEST_F(PenetratorExecutable, PrintedDefaultsAreACompleteDocumentedParameterFile)
       else
         documentation.clear();
     }
-  // The fifteen subsections' 81 entries (update when entries are added).
-  EXPECT_EQ(entries, 81u);
+  // The fifteen subsections' 85 entries (update when entries are added).
+  EXPECT_EQ(entries, 85u);
   for (const char *subsection :
        {"Penetrator", "Soil", "Environment", "Impacts", "Closed-form model", "Output", "Parameter sweep",
         "Soil domain", "Mesh", "Time stepping", "Boundary conditions", "Contact", "Blow sequence",
@@ -437,4 +437,30 @@ TEST_F(PenetratorExecutable, WarnsOfTheTimeStepOfANearlyIncompressibleSoil)
   const RunResult usual = run("--output-directory '" + (scratch / "usual").string() + "' '" +
                               (scratch / "usual.prm").string() + "'");
   EXPECT_EQ(usual.standard_output.find("warning"), std::string::npos) << usual.standard_output;
+}
+
+TEST_F(PenetratorExecutable, RefusesTheStaticRestWithTheKinematicContact)
+{
+  write(scratch / "bad.prm", read(reference_file) +
+                                 "\nsubsection Contact\n  set Method = kinematic\nend\n"
+                                 "subsection Blow sequence\n  set Rest = static solve\nend\n");
+  expect_refused(
+      run("--output-directory '" + (scratch / "out").string() + "' '" + (scratch / "bad.prm").string() + "'"),
+      {"Blow sequence/Rest = static solve", "Contact/Method = penalty"}, scratch / "out");
+}
+
+TEST_F(PenetratorExecutable, RefusesAStaticRestOutOfRange)
+{
+  // Entries the reference file does not set, appended to it.
+  const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
+      {"set Rest solve tolerance = 2", {"Blow sequence/Rest solve tolerance", "2", "(0, 1)"}},
+      {"set Rest solve start = 1.5", {"Blow sequence/Rest solve start", "1.5", "[0, 1]"}}};
+  for (const auto &[entry, expected] : cases)
+    {
+      SCOPED_TRACE(entry);
+      write(scratch / "bad.prm", read(reference_file) + "\nsubsection Blow sequence\n  " + entry + "\nend\n");
+      expect_refused(run("--output-directory '" + (scratch / "out").string() + "' '" +
+                         (scratch / "bad.prm").string() + "'"),
+                     expected, scratch / "out");
+    }
 }
