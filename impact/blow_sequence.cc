@@ -70,6 +70,43 @@ namespace penetrator::impact
             << " iterations, the blow came to rest by the damped settling: " << record.rest_failure << std::endl;
     }
 
+    /**
+     * Where the run's wall time went, over the blows and remeshes of this
+     * invocation (a resumed run counts from where it resumed): the blows'
+     * steps and static rest solves, the remeshes, the output, the
+     * checkpoints.
+     */
+    void report_where_the_time_went(std::ostream &log, const std::vector<BlowRecord> &records,
+                                    const unsigned int first_blow, const std::vector<RemeshRecord> &remeshes,
+                                    const std::size_t first_remesh, const double blow_seconds,
+                                    const double output_seconds, const double checkpoint_seconds,
+                                    const double total_seconds)
+    {
+      unsigned long long penetration_steps = 0, settling_steps = 0;
+      double rest_seconds = 0.0, remesh_seconds = 0.0;
+      unsigned int static_rests = 0;
+      for (const BlowRecord &record : records)
+        if (record.blow >= first_blow)
+          {
+            penetration_steps += record.phases.penetration_steps;
+            settling_steps += record.phases.settling_steps;
+            rest_seconds += record.phases.rest_wall_time;
+            static_rests += record.phases.rest_method == RestMethod::static_solve ||
+                            record.phases.rest_method == RestMethod::damped_settling_then_static_solve;
+          }
+      // The remeshes within the blows are part of the blows' time.
+      for (std::size_t k = first_remesh; k < remeshes.size(); ++k)
+        if (!remeshes[k].within_blow)
+          remesh_seconds += remeshes[k].wall_time;
+      std::ostringstream line;
+      line << std::fixed << std::setprecision(1) << "  where the time went: " << total_seconds
+           << " s in all; stepping the blows " << blow_seconds - rest_seconds << " s (" << penetration_steps
+           << " penetration and " << settling_steps << " settling steps), static rest solves " << rest_seconds
+           << " s (" << static_rests << " rests), remeshes between blows " << remesh_seconds << " s, output "
+           << output_seconds << " s, checkpoints " << checkpoint_seconds << " s";
+      log << line.str() << std::endl;
+    }
+
     // The cost of a nearly incompressible soil, where the run log shows it.
     void warn_about_nearly_incompressible_soil(std::ostream &log, const RunParameters &parameters,
                                                const double stable_time_step)
@@ -192,6 +229,11 @@ namespace penetrator::impact
         write_remeshing_csv((directory / "remeshing.csv").string(), remeshes);
     };
 
+    // Where this run's wall time went, for the summary at its end (s).
+    double blow_seconds = 0.0, output_seconds = 0.0, checkpoint_seconds = 0.0;
+    const auto seconds_since = [](const clock::time_point since) {
+      return std::chrono::duration<double>(clock::now() - since).count();
+    };
     base::CheckpointWriter checkpoints(directory, communicator);
     const auto write_checkpoint = [&](const CheckpointStage stage) {
       const auto checkpoint_start = clock::now();
@@ -219,6 +261,7 @@ namespace penetrator::impact
                                  " failed: " + failure);
       checkpoints.commit();
       const double seconds = std::chrono::duration<double>(clock::now() - checkpoint_start).count();
+      checkpoint_seconds += seconds;
       const std::filesystem::path written = base::checkpoint_path(directory, checkpoint.number);
       if (is_root)
         {
@@ -284,6 +327,7 @@ namespace penetrator::impact
 
     const auto start = clock::now();
     const unsigned int first_blow = records.empty() ? 0 : records.back().blow + 1;
+    const std::size_t first_remesh = remeshes.size();
     unsigned int blow = first_blow;
     try
       {
@@ -307,7 +351,9 @@ namespace penetrator::impact
             const auto sub_blow_frame = [&](const double time_in_blow) {
               model->write_frame(frame++, blow - 1.0 + time_in_blow / sequence.maximum_blow_duration);
             };
+            const auto stepping_start = clock::now();
             records.push_back(blow == 0 ? model->settle() : strike_on_a_sound_mesh(blow, sub_blow_frame));
+            blow_seconds += seconds_since(stepping_start);
             // Those of a blow struck again went with the model they were made on.
             for (RemeshRecord &remesh : model->take_remeshes_within_blows())
               {
@@ -316,8 +362,10 @@ namespace penetrator::impact
               }
             if (blow == 0)
               start_closed_form_from_fe_settling();
+            const auto output_start = clock::now();
             model->write_frame(frame++, blow);
             write_results();
+            output_seconds += seconds_since(output_start);
 
             const double wall = std::chrono::duration<double>(clock::now() - blow_start).count();
             const double elapsed = std::chrono::duration<double>(clock::now() - start).count();
@@ -374,8 +422,10 @@ namespace penetrator::impact
             log << ", " << n << " " << to_string(failed);
         log << " (" << (directory / "remeshing.csv").string() << ")";
       }
-    log << "\n"
-        << "  wrote " << (directory / "depth_vs_impact.csv").string() << ", "
+    log << "\n";
+    report_where_the_time_went(log, records, first_blow, remeshes, first_remesh, blow_seconds, output_seconds,
+                               checkpoint_seconds, seconds_since(start));
+    log << "  wrote " << (directory / "depth_vs_impact.csv").string() << ", "
         << (directory / "comparison.csv").string() << ", " << (directory / "solution.pvd").string() << "\n  "
         << plot_message << std::endl;
   }
