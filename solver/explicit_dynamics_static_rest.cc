@@ -377,6 +377,19 @@ namespace penetrator::solver
     constexpr unsigned int anderson_depth = 8;
     std::vector<double> previous_x, previous_f;
     std::vector<std::vector<double>> x_changes, f_changes;
+    // A new tangent at the next iteration, and no history of the old one's directions.
+    const auto forget_tangent = [&] {
+      linear_iterations += tangent->linear_iterations;
+      tangent.reset();
+      previous_x.clear();
+      x_changes.clear();
+      f_changes.clear();
+    };
+    // Back to the last accepted iterate (the engine holds the last trial), with a tangent made there.
+    const auto restart_at_accepted_iterate = [&] {
+      current = evaluate(total, body_total);
+      forget_tangent();
+    };
     const bool root = Utilities::MPI::this_mpi_process(m.communicator) == 0;
     // Over all ranks, the body's entry (the last, the same everywhere) counted once.
     const auto dot = [&](const std::vector<double> &a, const std::vector<double> &b) {
@@ -522,12 +535,7 @@ namespace penetrator::solver
             // the tangent of the current one does not see: on with the
             // elastic tangent and Anderson's acceleration from the accepted iterate.
             consistent = false;
-            current = evaluate(total, body_total);
-            linear_iterations += tangent->linear_iterations;
-            tangent.reset();
-            previous_x.clear();
-            x_changes.clear();
-            f_changes.clear();
+            restart_at_accepted_iterate();
             continue;
           }
         if (!accepted)
@@ -539,23 +547,14 @@ namespace penetrator::solver
                 ++returns_to_newton;
                 consistent = true;
                 relaxed_steps = 0;
-                current = evaluate(total, body_total);
-                linear_iterations += tangent->linear_iterations;
-                tangent.reset();
-                previous_x.clear();
-                x_changes.clear();
-                f_changes.clear();
+                restart_at_accepted_iterate();
                 continue;
               }
             if (fresh_tangent)
               return fail("the line search found no decrease of the residual along the Newton direction "
                           "with a fresh tangent (largest nodal force " +
                           std::to_string(current.largest) + " N)");
-            // Back to the accepted iterate, and a tangent made there.
-            current = evaluate(total, body_total);
-            linear_iterations += tangent->linear_iterations;
-            tangent.reset();
-            previous_x.clear();
+            restart_at_accepted_iterate();
             continue;
           }
         if (!(trial.norm < 1e3 * initial_norm))
@@ -564,13 +563,7 @@ namespace penetrator::solver
         current = std::move(trial);
         fresh_tangent = false;
         if ((consistent || ratio > controls.tangent_refresh_ratio) && !converged(current))
-          {
-            linear_iterations += tangent->linear_iterations;
-            tangent.reset();
-            previous_x.clear();
-            x_changes.clear();
-            f_changes.clear();
-          }
+          forget_tangent();
       }
     report.converged = true;
     report.final_residual = current.largest / controls.reference_force;
