@@ -18,7 +18,6 @@
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 #include <deal.II/lac/vector.h>
-#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -366,7 +365,6 @@ namespace penetrator::solver
     Evaluation current = evaluate(total, 0.0);
     if (!current.valid)
       return fail("the state at the start of the rest is not finite");
-    report.initial_residual = current.largest / controls.reference_force;
     const double initial_norm = current.norm;
     unsigned int linear_iterations = 0;
     bool fresh_tangent = false;
@@ -567,7 +565,6 @@ namespace penetrator::solver
       }
     report.converged = true;
     report.final_residual = current.largest / controls.reference_force;
-    report.body_residual = current.body;
     report.body_displacement = body_total;
     report.linear_iterations = linear_iterations + (tangent ? tangent->linear_iterations : 0);
     report.wall_time = seconds_since(start);

@@ -47,10 +47,6 @@ namespace penetrator::solver
     unsigned int linear_iterations = 0;
     /// Largest free nodal force at the end over controls.reference_force (dimensionless).
     double final_residual = 0.0;
-    /// Largest free nodal force at the first stop over controls.reference_force (dimensionless).
-    double initial_residual = 0.0;
-    /// The body's unbalanced axial force at the end, N (domain).
-    double body_residual = 0.0;
     /// How far the body moved in the solve (positive up), m.
     double body_displacement = 0.0;
     double wall_time = 0.0; ///< s
