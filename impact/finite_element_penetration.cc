@@ -281,6 +281,17 @@ namespace penetrator::impact
           inertia_scaled = true;
         }
     };
+    // The true masses and no dampers: for the rest, and for a static solve.
+    const auto stop_damped_settling = [&] {
+      soil->set_local_damping(0.0);
+      contact->set_body_damping(0.0);
+      if (inertia_scaled)
+        {
+          soil->set_inertial_density_floor(0.0);
+          contact->update_penalty();
+          inertia_scaled = false;
+        }
+    };
     // Rest = static solve: the equilibrium of the configuration at the end
     // of the penetration, in place of the damped settling; the damped
     // settling from the same state when it fails.
@@ -411,14 +422,7 @@ namespace penetrator::impact
             // The damped settling has spent the soil's motion: the rest by the
             // static solve from here, undamped; damped again if it fails.
             static_rest_pending = false;
-            soil->set_local_damping(0.0);
-            contact->set_body_damping(0.0);
-            if (inertia_scaled)
-              {
-                soil->set_inertial_density_floor(0.0);
-                contact->update_penalty();
-                inertia_scaled = false;
-              }
+            stop_damped_settling();
             if (rest_by_static_solve(false))
               break;
             start_damped_settling();
@@ -452,13 +456,7 @@ namespace penetrator::impact
           }
       }
 
-    soil->set_local_damping(0.0);
-    contact->set_body_damping(0.0);
-    if (inertia_scaled)
-      {
-        soil->set_inertial_density_floor(0.0);
-        contact->update_penalty();
-      }
+    stop_damped_settling();
     if (sequence.rest == BlowSequenceParameters::Rest::damped_settling_then_static_solve && !settling_only &&
         phases.rest_method == RestMethod::damped_settling)
       rest_by_static_solve(true);

@@ -248,9 +248,10 @@ namespace penetrator::solver
                                                active);
 
     std::unique_ptr<StaticRestTangent<dim>> tangent;
-    // The consistent tangent, assembled anew every iteration, until a linear
-    // solve on it fails; then the elastic one.
-    bool consistent = controls.consistent_tangent;
+    // The consistent tangent, assembled anew every iteration (Newton), until
+    // its line search or linear solve fails; then the elastic one (modified
+    // Newton with Anderson's acceleration).
+    bool consistent = true;
     const std::vector<materials::MaterialPointState> start_states = m.states;
     std::vector<double> total(m.n_owned_dofs, 0.0), step;
     const auto assemble_tangent = [&] {

@@ -24,12 +24,6 @@ namespace penetrator::solver
     double reference_force = 1.0;
     /// Newton iterations (residual evaluations after the first), >= 1.
     unsigned int maximum_iterations = 50;
-    /**
-     * Whether the tangent takes the Mohr-Coulomb return's consistent tangent
-     * at the yielding points (assembled anew every iteration: Newton) or the
-     * elastic stiffness only (modified Newton with Anderson's acceleration).
-     */
-    bool consistent_tangent = true;
     /// The elastic tangent is assembled anew when an iteration reduces the residual by less than this, (0, 1).
     double tangent_refresh_ratio = 0.9;
     /// The linear solves' tolerance relative to their right-hand side, (0, 1).
