@@ -59,7 +59,7 @@ deal_ii_setup_target(solver_test_main)
 target_link_libraries(solver_test_main GTest::gtest)
 
 # One folder of tests per source folder (docs/verification_manual.md).
-foreach(component base geometry materials solver closed_form plots impact app paraview docs)
+foreach(component base geometry materials solver closed_form plots impact app paraview docs scripts)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()
