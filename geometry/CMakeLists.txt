@@ -22,6 +22,7 @@ add_project_library(geometry
     rigid_surface.cc
     soil_domain.cc
     soil_mesh.cc
+    innermost_radius.cc
     mesh_quality.cc
   DEPENDS
     base

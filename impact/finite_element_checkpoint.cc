@@ -18,8 +18,8 @@ namespace penetrator::impact
 
     const std::string model_file_name = "soil_model.bin";
     const std::string model_kind = "penetrator soil model";
-    /// 2: the mesh's dimension comes first (Soil domain/Geometry).
-    constexpr std::uint32_t model_version = 2;
+    /// 2: the mesh's dimension comes first (Soil domain/Geometry). 3: the shell-gap table.
+    constexpr std::uint32_t model_version = 3;
 
     /// What rank 0 saves for every rank: the coarse mesh, the far field's offset, the output series.
     template <int dim>
@@ -29,6 +29,7 @@ namespace penetrator::impact
       double bottom_displacement_offset = 0.0;
       std::vector<std::pair<double, std::string>> penetrator_frames;
       std::vector<std::pair<double, solver::PlasticZone>> plastic_zone_rows;
+      std::vector<solver::ShellGapTable::Frame> shell_gap_frames;
     };
 
     template <int dim>
@@ -61,6 +62,16 @@ namespace penetrator::impact
           for (const double value : {blow, zone.depth_below_tip_m, zone.radius_m, zone.volume_m3})
             out.value(value);
           out.value<std::uint64_t>(zone.n_cells);
+        }
+      out.value<std::uint64_t>(state.shell_gap_frames.size());
+      for (const solver::ShellGapTable::Frame &frame : state.shell_gap_frames)
+        {
+          out.value(frame.time_value);
+          out.value(frame.shell_axial_force_N);
+          out.value<std::uint64_t>(frame.stations.size());
+          for (const solver::ShellGapStation &station : frame.stations)
+            for (const double value : {station.depth_below_surface_m, station.height_above_shoulder_m, station.gap_m})
+              out.value(value);
         }
       return out.bytes();
     }
@@ -100,6 +111,16 @@ namespace penetrator::impact
           for (double *value : {&blow, &zone.depth_below_tip_m, &zone.radius_m, &zone.volume_m3})
             *value = in.value<double>();
           zone.n_cells = in.value<std::uint64_t>();
+        }
+      state.shell_gap_frames.resize(in.value<std::uint64_t>());
+      for (solver::ShellGapTable::Frame &frame : state.shell_gap_frames)
+        {
+          frame.time_value = in.value<double>();
+          frame.shell_axial_force_N = in.value<double>();
+          frame.stations.resize(in.value<std::uint64_t>());
+          for (solver::ShellGapStation &station : frame.stations)
+            for (double *value : {&station.depth_below_surface_m, &station.height_above_shoulder_m, &station.gap_m})
+              *value = in.value<double>();
         }
       if (!in.at_end())
         throw std::invalid_argument("the " + model_kind + " holds more data than this program reads");
@@ -151,6 +172,7 @@ namespace penetrator::impact
       m->bottom_displacement_offset = shared.bottom_displacement_offset;
       m->penetrator_output->continue_series(std::move(shared.penetrator_frames));
       m->plastic_zone_table->continue_table(std::move(shared.plastic_zone_rows));
+      m->shell_gap_table->continue_table(std::move(shared.shell_gap_frames));
 
       std::ifstream in(rank_file(checkpoint, communicator), std::ios::binary);
       const std::string failure =
@@ -175,6 +197,7 @@ namespace penetrator::impact
               shared.bottom_displacement_offset = m.bottom_displacement_offset;
               shared.penetrator_frames = m.penetrator_output->written_frames();
               shared.plastic_zone_rows = m.plastic_zone_table->written_rows();
+              shared.shell_gap_frames = m.shell_gap_table->written_frames();
               std::ofstream out(checkpoint / model_file_name, std::ios::binary);
               base::write_record(out, model_kind, model_version, encode(shared));
               if (!out.flush())

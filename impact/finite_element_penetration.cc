@@ -68,6 +68,8 @@ namespace penetrator::impact
     plastic_zone_table = std::make_unique<solver::PlasticZoneTable>(
         (std::filesystem::path(parameters.output.directory) / "plastic_zone_solver.csv").string(),
         communicator);
+    shell_gap_table = std::make_unique<solver::ShellGapTable>(
+        (std::filesystem::path(parameters.output.directory) / "shell_gap.csv").string(), communicator);
 
     soil = std::make_unique<solver::ExplicitDynamics<dim>>(*triangulation, parameters.engine,
                                                            parameters.soil.mohr_coulomb);
@@ -536,6 +538,18 @@ namespace penetrator::impact
                                                             contact->tip_height(), communicator);
     zone.volume_m3 /= whole_body_share();
     plastic_zone_table->add(time_value, zone);
+
+    // The gap along the buried shell, at the stations of the penetrator's surface mesh.
+    const double nose_length =
+        geometry::ConcaveArcNose(parameters.penetrator.shell_radius, parameters.penetrator.caliber_radius_head)
+            .length();
+    solver::ShellGapTable::Frame gap;
+    gap.time_value = time_value;
+    gap.shell_axial_force_N = contact->axial_contact_force_parts()[1] / whole_body_share();
+    gap.stations = solver::measure_shell_gap(*soil, contact->tip_height() + nose_length,
+                                             parameters.penetrator.shell_radius,
+                                             parameters.mesh.penetrator_surface_size, communicator);
+    shell_gap_table->add(std::move(gap));
   }
 
   FiniteElementPenetration::FiniteElementPenetration(const RunParameters &parameters, MPI_Comm communicator)

@@ -13,6 +13,7 @@
 #include "solver/penetrator_contact.h"
 #include "solver/penetrator_surface_output.h"
 #include "solver/plastic_zone.h"
+#include "solver/shell_gap.h"
 
 #include <deal.II/distributed/tria.h>
 #include <functional>
@@ -105,6 +106,7 @@ namespace penetrator::impact
     std::unique_ptr<solver::PenetratorContact<dim>> contact;
     std::unique_ptr<solver::PenetratorSurfaceOutput<dim>> penetrator_output;
     std::unique_ptr<solver::PlasticZoneTable> plastic_zone_table;
+    std::unique_ptr<solver::ShellGapTable> shell_gap_table;
     double weight_gravity; ///< gravity acting on the penetrator, m/s^2 (0 without Include weight)
     /// Mean vertical displacement of the soil's bottom when the current mesh was made, m (remeshes reset it).
     double bottom_displacement_offset = 0.0;

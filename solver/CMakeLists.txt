@@ -16,6 +16,7 @@ add_project_library(solver
     penetrator_contact_kinematic.cc
     penetrator_surface_output.cc
     plastic_zone.cc
+    shell_gap.cc
     state_transfer.cc
   DEPENDS
     base

@@ -10,7 +10,9 @@
 //   that blow 4 has not ended);
 // - while writing a checkpoint: PENETRATOR_KILL_DURING_CHECKPOINT=3 kills
 //   the run halfway through checkpoint 3 (the model's files written, the
-//   run's not), leaving checkpoints/0003.partial;
+//   run's not), leaving checkpoints/0003.partial; and, with blows of 10 J
+//   that bury the shoulder in blow 3, halfway through checkpoint 5, so
+//   that the shell gap's rows of blow 3 are carried over;
 // - around a remesh (two ranks, three blows, remeshed below a scaled
 //   Jacobian of 0.3, i.e. after blow 1): killed while writing the checkpoint after the remesh
 //   (the resume does the remesh again) and while writing the next one (the
@@ -45,6 +47,9 @@ namespace
   // On the fixed mesh: the checkpoints counted below are one a blow.
   const std::string four_blows = "subsection Impacts\nset Number of impacts = 4\nend\n"
                                  "subsection Remeshing\nset Enable remeshing = false\nend\n";
+  // Blows of 10 J: the coarse case's tip passes the nose length l = 46.3 mm
+  // in blow 3 (47.7 mm), so shell_gap.csv has rows from blow 3 on.
+  const std::string buried_shoulder = "subsection Impacts\nset Impact energy = 10\nend\n";
   // Remeshed after blow 1 only, as the checkpoint numbers below count it
   // (with the penetration through the plastic re-landings, as measured).
   const std::string remeshed =
@@ -61,7 +66,7 @@ namespace
     std::vector<std::string> names = {
         "depth_vs_impact.csv",     "comparison.csv",     "closed_form_from_fe_start.csv",
         "plastic_zone_solver.csv", "solution.pvd",       "penetrator.pvd",
-        "solution.xdmf",           "solution_energy.csv"};
+        "solution.xdmf",           "solution_energy.csv", "shell_gap.csv"};
     // The frames' data: soil (every rank's piece) and penetrator.
     for (const auto &entry : fs::directory_iterator(run))
       if (entry.path().extension() == ".vtu")
@@ -192,6 +197,21 @@ TEST_F(ResumedRun, KilledWhileWritingACheckpointEndsAsTheUninterruptedRun)
   EXPECT_TRUE(std::regex_search(resumed.standard_output,
                                 std::regex("checkpoint 5 \\(after blow 4\\): [0-9.]+ MB in [0-9.]+ s")))
       << resumed.standard_output;
+}
+
+TEST_F(ResumedRun, KilledWithTheShoulderBuriedCarriesTheShellGapOver)
+{
+  ASSERT_EQ(run_case(four_blows + buried_shoulder, "uninterrupted").exit_status, 0);
+  const std::string gaps = read(scratch / "uninterrupted" / "shell_gap.csv");
+  ASSERT_NE(gaps.find("\n3,"), std::string::npos) << "the shoulder was not buried in blow 3:\n" << gaps;
+  const RunResult killed =
+      run_case(four_blows + buried_shoulder, "killed", "env PENETRATOR_KILL_DURING_CHECKPOINT=5");
+  ASSERT_NE(killed.exit_status, 0);
+  const RunResult resumed = resume("killed");
+  ASSERT_EQ(resumed.exit_status, 0) << resumed.standard_error;
+  EXPECT_NE(resumed.standard_output.find("from checkpoint 4 (blow 3 of 4 done)"), std::string::npos)
+      << resumed.standard_output;
+  expect_same_results(scratch / "killed", scratch / "uninterrupted");
 }
 
 // Two ranks, three blows, remeshed after blow 1: checkpoints 1 (blow 0), 2

@@ -41,6 +41,8 @@ add_gtest(checkpoint_engine_test SOURCES checkpoint_engine_test.cc DEPENDS solve
 add_gtest(checkpoint_engine_mpi_test SOURCES checkpoint_engine_mpi_test.cc DEPENDS solver solver_test_main LABELS unit MPI_RANKS 2 TIMEOUT 120)
 add_gtest(checkpoint_contact_test SOURCES checkpoint_contact_test.cc DEPENDS solver solver_test_main LABELS unit)
 add_gtest(checkpoint_kill_test SOURCES checkpoint_kill_test.cc DEPENDS solver GTest::gtest LABELS unit)
+add_gtest(shell_gap_test SOURCES shell_gap_test.cc DEPENDS solver solver_test_main LABELS unit
+  MPI_RANKS 2 TIMEOUT 60)
 add_gtest(current_mesh_quality_test SOURCES current_mesh_quality_test.cc DEPENDS solver solver_test_main LABELS unit
   MPI_RANKS 2 TIMEOUT 60)
 add_gtest(far_field_springs_test SOURCES far_field_springs_test.cc DEPENDS solver solver_test_main LABELS unit)
