@@ -5,11 +5,13 @@
 // remeshing, are tested in remeshing_run_test.cc and measured on the
 // reference run, docs/measurements.md, Reference run: 100 blows):
 // - the per-blow energy audit, every term booked where it arises, closes to
-//   3e-3 of the impact energy with the penetration through the
-//   plastic re-landings (what remains is the time discretisation, mostly of
-//   the contact's entries and exits at each re-landing: measured up to
-//   2.2e-3 W), and to 1e-3 W when the penetration ends at the first stop
-//   (measured at most 6.4e-4 W);
+//   1e-3 of the impact energy with the penetration through the plastic
+//   re-landings, on the fixed mesh and remeshed as shipped (what remains is
+//   the time discretisation, mostly of the contact's entries and exits at
+//   each re-landing: measured at most 3.8e-4 W and 2.5e-4 W on 6ad4662; it
+//   was 2.2e-3 W before each penalty spring took its own node's stable
+//   step), and when the penetration ends at the first stop (measured at most
+//   6.4e-4 W);
 // - the far field holds: the bottom of the soil moves by less than a
 //   hundredth of the blow's increment (far-field springs);
 // - the damped settling gives the depth of the full dynamics within 1 % after
@@ -90,7 +92,7 @@ namespace
             continue;
           }
         // The audit, per blow.
-        EXPECT_LE(std::abs(row.at("energy_residual_J")), 3e-3 * row.at("impact_energy_J")) << "blow " << blow;
+        EXPECT_LE(std::abs(row.at("energy_residual_J")), 1e-3 * row.at("impact_energy_J")) << "blow " << blow;
         EXPECT_GT(row.at("viscous_work_J"), 0.0);
         // The damped settling takes out what the elastic re-landings leave (measured 0.8 to 2.4 % of W).
         EXPECT_GT(row.at("damping_work_J"), 0.004 * row.at("impact_energy_J"));
@@ -219,6 +221,24 @@ namespace
         EXPECT_LE(std::abs(row.at("energy_residual_J")), 1e-3) << "blow " << row.at("blow");
         EXPECT_LE(row.at("stops"), 1.0) << "the penetration ends at the first stop";
       }
+  }
+
+  // The coarse case as shipped (remeshed), penetrating through the re-landings.
+  TEST_F(BlowSequenceRun, AuditClosesToATenthOfAPercentWithReLandingsRemeshed)
+  {
+    const RunResult result = run_file(
+        read(coarse_file) + "\nsubsection Blow sequence\nset Penetration phase = plastic re-landings\nend\n",
+        "remeshed_relandings");
+    ASSERT_EQ(result.exit_status, 0) << result.standard_error;
+    const Table table = read_table(scratch / "remeshed_relandings" / "depth_vs_impact.csv");
+    ASSERT_EQ(table.rows.size(), 6u);
+    double stops = 0.0;
+    for (const auto &row : table.rows)
+      {
+        EXPECT_LE(std::abs(row.at("energy_residual_J")), 1e-3) << "blow " << row.at("blow");
+        stops += row.at("stops");
+      }
+    EXPECT_GT(stops, 6.0) << "the blows did not re-land";
   }
 
   TEST_F(BlowSequenceRun, ABlowThatDoesNotComeToRestStopsTheRunAndKeepsTheBlowsDone)
