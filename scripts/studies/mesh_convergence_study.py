@@ -24,7 +24,6 @@ import argparse
 import csv
 import pathlib
 import sys
-import time
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import grid_convergence  # noqa: E402
@@ -40,26 +39,15 @@ def parse_arguments(argv):
     parser.add_argument("study_directory", help="where the levels' runs and the study's tables go")
     parser.add_argument("--levels", default="0.004,0.002,0.001",
                         help="the levels' near-axis sizes in m, any order (default: %(default)s)")
-    parser.add_argument("--blows", type=int, default=100, help="blows each level runs (default: %(default)s)")
-    parser.add_argument("--report-blows", default="10,50,100",
-                        help="blows at which the error bar is given (default: %(default)s)")
-    parser.add_argument("--ranks", type=int, default=2, help="MPI ranks of each run (default: %(default)s)")
-    parser.add_argument("--set", action="append", default=[], metavar="'Subsection/Entry=value'",
-                        help="an entry every level changes, e.g. 'Blow sequence/Rest=static solve'")
+    study_runs.add_run_arguments(parser)
     arguments = parser.parse_args(argv)
     try:
         arguments.levels = sorted(float(size) for size in arguments.levels.split(","))
-        arguments.report_blows = [int(blow) for blow in arguments.report_blows.split(",")]
     except ValueError as error:
-        parser.error("--levels and --report-blows take comma-separated numbers: %s" % error)
+        parser.error("--levels takes comma-separated sizes in m: %s" % error)
     if len(arguments.levels) != 3 or arguments.levels[0] <= 0 or len(set(arguments.levels)) != 3:
         parser.error("--levels needs three different positive sizes, got %s" % arguments.levels)
-    if arguments.blows < 1:
-        parser.error("--blows must be 1 or more, got %d" % arguments.blows)
-    bad = [blow for blow in arguments.report_blows if not 1 <= blow <= arguments.blows]
-    if bad:
-        parser.error("--report-blows must lie in [1, --blows = %d], got %s" % (arguments.blows, bad))
-    arguments.changes = study_runs.parse_changes(arguments.set, parser.error)
+    study_runs.check_run_arguments(parser, arguments)
     for path in arguments.changes:
         if path in SCALED_MESH_SIZES:
             parser.error("--set cannot change %s: the levels set it" % path)
@@ -169,12 +157,7 @@ def main(argv):
     runs = level_runs(arguments.base_file, arguments.levels, arguments.changes, directory)
     print("mesh convergence of %s: %d blows on %s" % (
         arguments.base_file, arguments.blows, ", ".join(run.name for run in runs)), flush=True)
-    results = []
-    for run in runs:
-        start = time.time()
-        results.append(study_runs.run_study_case(arguments.base_file, run, arguments.blows, arguments.ranks))
-        print("  %s: blow %d of %d, %.0f s" % (run.name, results[-1].last_blow(), arguments.blows,
-                                             time.time() - start), flush=True)
+    results = study_runs.run_all(arguments.base_file, runs, arguments.blows, arguments.ranks)
     analyses = analyse(results, arguments.report_blows)
     write_tables(results, analyses, directory, arguments.base_file, arguments.changes)
     plot(results, analyses, directory)

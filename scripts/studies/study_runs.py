@@ -14,6 +14,7 @@ import os
 import pathlib
 import subprocess
 import sys
+import time
 
 REPOSITORY_ROOT = pathlib.Path(__file__).resolve().parents[2]
 
@@ -196,6 +197,43 @@ def effective_parameters(base_file):
     entries = parse_parameter_text(defaults)
     entries.update(parse_parameter_text(pathlib.Path(base_file).read_text()))
     return entries
+
+
+def add_run_arguments(parser):
+    """The options every study takes: blows, reported blows, ranks, common changes."""
+    parser.add_argument("--blows", type=int, default=100, help="blows each run strikes (default: %(default)s)")
+    parser.add_argument("--report-blows", default="10,50,100",
+                        help="blows whose depths are reported (default: %(default)s)")
+    parser.add_argument("--ranks", type=int, default=2, help="MPI ranks of each run (default: %(default)s)")
+    parser.add_argument("--set", action="append", default=[], metavar="'Subsection/Entry=value'",
+                        help="an entry every run changes, e.g. 'Blow sequence/Rest=static solve'")
+
+
+def check_run_arguments(parser, arguments):
+    """Checks and converts what add_run_arguments() declared; arguments.changes is the --set dict."""
+    try:
+        arguments.report_blows = [int(blow) for blow in arguments.report_blows.split(",")]
+    except ValueError as error:
+        parser.error("--report-blows takes comma-separated blow numbers: %s" % error)
+    if arguments.blows < 1:
+        parser.error("--blows must be 1 or more, got %d" % arguments.blows)
+    if arguments.ranks < 1:
+        parser.error("--ranks must be 1 or more, got %d" % arguments.ranks)
+    bad = [blow for blow in arguments.report_blows if not 1 <= blow <= arguments.blows]
+    if bad:
+        parser.error("--report-blows must lie in [1, --blows = %d], got %s" % (arguments.blows, bad))
+    arguments.changes = parse_changes(arguments.set, parser.error)
+
+
+def run_all(base_file, runs, blows, ranks):
+    """Runs (or resumes, or reads) every run in turn, reporting each; returns their RunResults."""
+    results = []
+    for run in runs:
+        start = time.time()
+        results.append(run_study_case(base_file, run, blows, ranks))
+        print("  %s: blow %d of %d, %.0f s" % (run.name, results[-1].last_blow(), blows, time.time() - start),
+              flush=True)
+    return results
 
 
 def parse_changes(settings, error):

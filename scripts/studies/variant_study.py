@@ -50,23 +50,9 @@ def parse_arguments(argv):
     parser.add_argument("base_file", help="the case's parameter file")
     parser.add_argument("study_directory", help="where the variants' runs and the study's tables go")
     parser.add_argument("--study", required=True, choices=sorted(STUDIES), help="which variants to run")
-    parser.add_argument("--blows", type=int, default=100, help="blows each variant runs (default: %(default)s)")
-    parser.add_argument("--report-blows", default="10,50,100",
-                        help="blows whose depths are compared (default: %(default)s)")
-    parser.add_argument("--ranks", type=int, default=2, help="MPI ranks of each run (default: %(default)s)")
-    parser.add_argument("--set", action="append", default=[], metavar="'Subsection/Entry=value'",
-                        help="an entry every variant changes, e.g. 'Blow sequence/Rest=static solve'")
+    study_runs.add_run_arguments(parser)
     arguments = parser.parse_args(argv)
-    try:
-        arguments.report_blows = [int(blow) for blow in arguments.report_blows.split(",")]
-    except ValueError as error:
-        parser.error("--report-blows takes comma-separated blow numbers: %s" % error)
-    if arguments.blows < 1:
-        parser.error("--blows must be 1 or more, got %d" % arguments.blows)
-    bad = [blow for blow in arguments.report_blows if not 1 <= blow <= arguments.blows]
-    if bad:
-        parser.error("--report-blows must lie in [1, --blows = %d], got %s" % (arguments.blows, bad))
-    arguments.changes = study_runs.parse_changes(arguments.set, parser.error)
+    study_runs.check_run_arguments(parser, arguments)
     return arguments
 
 
@@ -123,14 +109,13 @@ def main(argv):
     arguments = parse_arguments(argv)
     directory = pathlib.Path(arguments.study_directory)
     directory.mkdir(parents=True, exist_ok=True)
-    results = []
     print("study %s of %s: %d blows" % (arguments.study, arguments.base_file, arguments.blows), flush=True)
+    runs = []
     for name, variant_changes in STUDIES[arguments.study]:
         changes = dict(arguments.changes)
         changes.update(variant_changes)
-        run = study_runs.Run(name, changes, directory / variant_directory_name(name))
-        results.append(study_runs.run_study_case(arguments.base_file, run, arguments.blows, arguments.ranks))
-        print("  %s: blow %d of %d" % (name, results[-1].last_blow(), arguments.blows), flush=True)
+        runs.append(study_runs.Run(name, changes, directory / variant_directory_name(name)))
+    results = study_runs.run_all(arguments.base_file, runs, arguments.blows, arguments.ranks)
     write_tables(results, arguments, directory)
     study_runs.plot_depth_curves(results, directory / (arguments.study + ".png"))
     print((directory / (arguments.study + ".md")).read_text())

@@ -33,3 +33,8 @@ set_tests_properties(mesh_convergence_study PROPERTIES LABELS study TIMEOUT 1440
 add_test(NAME energy_partition_test
   COMMAND ${PENETRATOR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/energy_partition_test.py)
 set_tests_properties(energy_partition_test PROPERTIES LABELS unit TIMEOUT 60)
+
+add_test(NAME variant_study_test
+  COMMAND ${PENETRATOR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/variant_study_test.py)
+set_tests_properties(variant_study_test PROPERTIES LABELS integration TIMEOUT 600
+  ENVIRONMENT "${STUDY_TEST_ENVIRONMENT};STUDY_TEST_DIRECTORY=${CMAKE_CURRENT_BINARY_DIR}/variant_study_test")
