@@ -145,7 +145,9 @@ def run_study_case(base_file, run, blows, ranks, log=sys.stdout):
     text = pathlib.Path(base_file).read_text()
     text += "\n# The study's changes to %s (scripts/studies/study_runs.py)\n" % base_file
     text += parameter_override_text(changes)
-    parameter_file.write_text(text)
+    # A finished run keeps the file it ran with.
+    if not _is_finished(run.directory, blows):
+        parameter_file.write_text(text)
 
     status_file = run.directory / "study_exit_status"
     exit_status = int(status_file.read_text()) if status_file.exists() else 0
