@@ -15,8 +15,13 @@ docs/finite_element_model.md, Energy audit) and writes, for each blow asked,
 
     RUN_DIR/energy_partition.csv   the terms in J and as fractions of the input
     RUN_DIR/energy_partition.md    the same as a table, with the FE quake
-                                   against Sneddon's C F^2 / 2 and the closed
-                                   form's resistance times the FE set
+                                   against Sneddon's C F^2 / 2, the closed
+                                   form's resistance times the FE set, and
+                                   the FE set over the closed form's split
+                                   into two factors: the share of the input
+                                   the FE spends on the soil's failure, and
+                                   the closed form's resistance over the
+                                   FE's (plastic + friction work per set)
 
 Before writing it checks that the terms it lists account for each blow's
 input to within that blow's own audit residual; a term the audit gains and
@@ -114,17 +119,21 @@ def main(argv):
 
     columns = ["blow", "depth_m", "set_m"] + [c for c, _ in SOURCES] + [c for c, _ in SINKS]
     columns += ["energy_residual_J", "fe_quake_m", "sneddon_quake_m", "fe_quake_energy_J",
-                "sneddon_quake_energy_J", "closed_form_resistance_N", "closed_form_resistance_times_set_J"]
+                "sneddon_quake_energy_J", "closed_form_resistance_N", "closed_form_resistance_times_set_J",
+                "fe_failure_share", "fe_resistance_N"]
     table = []
     for row in rows:
         peak = row["peak_force_N"]
         quake = row["first_stop_depth_m"] - row["depth_m"]
         closed_form_force = resistance(row["depth_m"])
+        failure_work = row["plastic_work_J"] + row["friction_work_J"]
         table.append([int(row["blow"]), row["depth_m"], row["increment_m"]]
                      + [row[c] for c, _ in SOURCES] + [row[c] for c, _ in SINKS]
                      + [row["energy_residual_J"], quake, compliance * peak,
                         0.5 * peak * quake, 0.5 * compliance * peak**2, closed_form_force,
-                        closed_form_force * row["increment_m"]])
+                        closed_form_force * row["increment_m"],
+                        failure_work / (row["impact_energy_J"] + row["gravity_work_J"]),
+                        failure_work / row["increment_m"] if row["increment_m"] > 0 else float("nan")])
     temporary = directory / "energy_partition.csv.part"
     with open(temporary, "w", newline="") as output:
         writer = csv.writer(output)
@@ -169,6 +178,12 @@ def main(argv):
                  + " |")
     lines.append("| R(D) times the FE set (the closed form's use of W + gravity's work) | "
                  + " | ".join("%.4f J" % v[k + 5] for v in table) + " |")
+    lines.append("| the FE's share of the input spent on failure, (plastic + friction) / (W + gravity's work) | "
+                 + " | ".join("%.3f" % v[k + 6] for v in table) + " |")
+    lines.append("| the FE soil's resistance over the set, (plastic + friction) / set | "
+                 + " | ".join("%.0f N" % v[k + 7] for v in table) + " |")
+    lines.append("| FE set over the closed form's (W + gravity's work) / R(D): share times R(D) / FE resistance | "
+                 + " | ".join("%.3f" % (v[k + 6] * v[k + 4] / v[k + 7]) for v in table) + " |")
     (directory / "energy_partition.md").write_text("\n".join(lines) + "\n")
     print((directory / "energy_partition.md").read_text())
     return 0

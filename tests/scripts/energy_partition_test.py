@@ -5,6 +5,9 @@ Oracles:
   quake is C F with C = (1 - nu^2) / (2 E R) = 0.91 / (2 20e6 0.0175)
   = 1.3e-6 m/N for the coarse file's soil and shell, to 1e-8 relative
   (the table writes 9 significant digits);
+- the FE's share of the input spent on failure and its resistance over
+  the set are (plastic + friction) / (W + gravity's work) and
+  (plastic + friction) / set of the same row;
 - the closed form's R(D) is read by linear interpolation: given a
   resistance.csv with R = k D exactly, R(D) times the set is k D s;
 - a planted error (0.01 J more plastic work in blow 3 than the audit holds)
@@ -72,6 +75,11 @@ class EnergyPartitionTest(unittest.TestCase):
             self.assertAlmostEqual(float(row["fe_quake_m"]), quake, delta=1e-8 * abs(quake) + 1e-15)
             self.assertAlmostEqual(float(row["sneddon_quake_m"]), SNEDDON_COMPLIANCE * peak,
                                    delta=1e-8 * SNEDDON_COMPLIANCE * peak)
+            failure = float(source["plastic_work_J"]) + float(source["friction_work_J"])
+            share = failure / (float(source["impact_energy_J"]) + float(source["gravity_work_J"]))
+            self.assertAlmostEqual(float(row["fe_failure_share"]), share, delta=1e-8 * share)
+            resistance = failure / float(source["increment_m"])
+            self.assertAlmostEqual(float(row["fe_resistance_N"]), resistance, delta=1e-8 * resistance)
             expected = RESISTANCE_SLOPE * depth * float(source["increment_m"])
             self.assertAlmostEqual(float(row["closed_form_resistance_times_set_J"]), expected,
                                    delta=1e-8 * expected)
