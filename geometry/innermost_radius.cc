@@ -1,9 +1,8 @@
 #include "geometry/innermost_radius.h"
 
-#include <deal.II/base/geometry_info.h>
-
 #include <algorithm>
 #include <cmath>
+#include <deal.II/base/geometry_info.h>
 
 namespace penetrator::geometry
 {
@@ -25,8 +24,10 @@ namespace penetrator::geometry
   {
     for (unsigned int line = 0; line < dealii::GeometryInfo<dim>::lines_per_cell; ++line)
       {
-        const dealii::Point<dim> &a = cell_vertices[dealii::GeometryInfo<dim>::line_to_cell_vertices(line, 0)];
-        const dealii::Point<dim> &b = cell_vertices[dealii::GeometryInfo<dim>::line_to_cell_vertices(line, 1)];
+        const dealii::Point<dim> &a =
+            cell_vertices[dealii::GeometryInfo<dim>::line_to_cell_vertices(line, 0)];
+        const dealii::Point<dim> &b =
+            cell_vertices[dealii::GeometryInfo<dim>::line_to_cell_vertices(line, 1)];
         const double za = a[dim - 1], zb = b[dim - 1];
         const double low = std::min(za, zb), high = std::max(za, zb);
         // The stations this edge spans, from the uniform spacing; a station

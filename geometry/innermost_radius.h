@@ -2,7 +2,6 @@
 
 #include <deal.II/base/array_view.h>
 #include <deal.II/base/point.h>
-
 #include <vector>
 
 namespace penetrator::geometry

@@ -19,8 +19,9 @@ namespace penetrator::solver
     stations.first = shoulder_height;
     stations.spacing = spacing;
     // The last station is the surface, within round-off of the spacing.
-    stations.count =
-        shoulder_height < 0.0 ? static_cast<unsigned int>(std::floor(-shoulder_height / spacing + 1e-9)) + 1 : 0;
+    stations.count = shoulder_height < 0.0
+                         ? static_cast<unsigned int>(std::floor(-shoulder_height / spacing + 1e-9)) + 1
+                         : 0;
     std::vector<double> innermost(stations.count, std::numeric_limits<double>::infinity());
     if (stations.count > 0)
       engine.for_each_cell([&](const dealii::ArrayView<const dealii::Point<dim>> vertices,
@@ -35,7 +36,8 @@ namespace penetrator::solver
     std::vector<ShellGapStation> gaps;
     for (unsigned int k = 0; k < stations.count; ++k)
       if (std::isfinite(global[k]))
-        gaps.push_back({-stations.position(k), stations.position(k) - shoulder_height, global[k] - shell_radius});
+        gaps.push_back(
+            {-stations.position(k), stations.position(k) - shoulder_height, global[k] - shell_radius});
     return gaps;
   }
 
@@ -63,8 +65,8 @@ namespace penetrator::solver
     });
   }
 
-  template std::vector<ShellGapStation> measure_shell_gap<2>(const ExplicitDynamics<2> &, double, double, double,
-                                                             MPI_Comm);
-  template std::vector<ShellGapStation> measure_shell_gap<3>(const ExplicitDynamics<3> &, double, double, double,
-                                                             MPI_Comm);
+  template std::vector<ShellGapStation> measure_shell_gap<2>(const ExplicitDynamics<2> &, double, double,
+                                                             double, MPI_Comm);
+  template std::vector<ShellGapStation> measure_shell_gap<3>(const ExplicitDynamics<3> &, double, double,
+                                                             double, MPI_Comm);
 } // namespace penetrator::solver

@@ -171,9 +171,11 @@ def run_study_case(base_file, run, blows, ranks, log=sys.stdout):
         if 0 < exit_status < 128:
             status_file.write_text("%d\n" % exit_status)  # not a kill: the run's own stop
         if exit_status != 0:
-            print("  %s: stopped with exit status %d; its last lines:" % (run.name, exit_status), file=log)
-            tail = (run.directory / "stdout.log").read_text().splitlines()[-3:]
-            for line in tail:
+            # The penetrator's own error line, not mpirun's report after it.
+            lines = (run.directory / "stdout.log").read_text().splitlines()
+            errors = [line for line in lines if "error:" in line] or lines[-3:]
+            print("  %s: stopped with exit status %d:" % (run.name, exit_status), file=log)
+            for line in errors[-3:]:
                 print("    " + line, file=log)
 
     curve = run.directory / "depth_vs_impact.csv"

@@ -32,7 +32,9 @@ STUDIES = {
     "remeshing-schedule": [
         ("default", {}),
         ("remesh earlier", {"Remeshing/Minimum scaled Jacobian": "0.4", "Remeshing/Maximum aspect ratio": "5"}),
-        ("remesh later", {"Remeshing/Minimum scaled Jacobian": "0.1", "Remeshing/Maximum aspect ratio": "20"}),
+        # The in-blow threshold must lie between the floor (0.05) and the Jacobian threshold.
+        ("remesh later", {"Remeshing/Minimum scaled Jacobian": "0.1", "Remeshing/Maximum aspect ratio": "20",
+                          "Remeshing/In-blow remesh threshold": "0.075"}),
         ("after every blow", {"Remeshing/Every number of blows": "1", "Remeshing/Reject a worse mesh": "false"}),
     ],
     # The guide rod that keeps the axis open below the tip.

@@ -40,7 +40,8 @@ TEST(ShellGap, FollowsAKnownConicalCavityWall)
   parallel::distributed::Triangulation<2> mesh(MPI_COMM_WORLD);
   GridGenerator::subdivided_hyper_rectangle(mesh, {8U, 12U}, Point<2>(wall_radius, -height),
                                             Point<2>(outer_radius, 0.0));
-  penetrator::solver::ExplicitDynamics<2> engine(mesh, support::undamped_parameters(), support::elastic_soil());
+  penetrator::solver::ExplicitDynamics<2> engine(mesh, support::undamped_parameters(),
+                                                 support::elastic_soil());
   const double slope = -0.05; // the wall leans out by 5 % of the depth
   const double dt = engine.stable_time_step();
   engine.set_velocity([&](const Point<2> &x) {
@@ -59,7 +60,8 @@ TEST(ShellGap, FollowsAKnownConicalCavityWall)
       const double depth = -(shoulder + k * spacing);
       EXPECT_NEAR(gaps[k].depth_below_surface_m, depth, tolerance);
       EXPECT_NEAR(gaps[k].height_above_shoulder_m, k * spacing, tolerance);
-      EXPECT_NEAR(gaps[k].gap_m, wall_radius - slope * depth - shell_radius, tolerance) << "at depth " << depth;
+      EXPECT_NEAR(gaps[k].gap_m, wall_radius - slope * depth - shell_radius, tolerance)
+          << "at depth " << depth;
     }
 }
 
@@ -68,8 +70,10 @@ TEST(ShellGap, NoStationsWhileTheShoulderIsAboveTheSurface)
   parallel::distributed::Triangulation<2> mesh(MPI_COMM_WORLD);
   GridGenerator::subdivided_hyper_rectangle(mesh, {4U, 6U}, Point<2>(wall_radius, -height),
                                             Point<2>(outer_radius, 0.0));
-  penetrator::solver::ExplicitDynamics<2> engine(mesh, support::undamped_parameters(), support::elastic_soil());
-  EXPECT_TRUE(penetrator::solver::measure_shell_gap(engine, 0.004, shell_radius, spacing, MPI_COMM_WORLD).empty());
+  penetrator::solver::ExplicitDynamics<2> engine(mesh, support::undamped_parameters(),
+                                                 support::elastic_soil());
+  EXPECT_TRUE(
+      penetrator::solver::measure_shell_gap(engine, 0.004, shell_radius, spacing, MPI_COMM_WORLD).empty());
 }
 
 TEST(ShellGap, ReadsTheWallOfACylindricalCavityIn3D)
@@ -77,10 +81,12 @@ TEST(ShellGap, ReadsTheWallOfACylindricalCavityIn3D)
   parallel::distributed::Triangulation<3> mesh(MPI_COMM_WORLD);
   GridGenerator::cylinder_shell(mesh, height, wall_radius, outer_radius, 8, 6);
   GridTools::shift(Tensor<1, 3>({0.0, 0.0, -height}), mesh);
-  penetrator::solver::ExplicitDynamics<3> engine(mesh, support::undamped_parameters(), support::elastic_soil());
+  penetrator::solver::ExplicitDynamics<3> engine(mesh, support::undamped_parameters(),
+                                                 support::elastic_soil());
   const std::vector<penetrator::solver::ShellGapStation> gaps =
       penetrator::solver::measure_shell_gap(engine, -0.030, shell_radius, spacing, MPI_COMM_WORLD);
   ASSERT_EQ(gaps.size(), 31u);
   for (const penetrator::solver::ShellGapStation &station : gaps)
-    EXPECT_NEAR(station.gap_m, wall_radius - shell_radius, tolerance) << "at depth " << station.depth_below_surface_m;
+    EXPECT_NEAR(station.gap_m, wall_radius - shell_radius, tolerance)
+        << "at depth " << station.depth_below_surface_m;
 }
