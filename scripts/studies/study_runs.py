@@ -70,10 +70,9 @@ class RunResult:
         log = self.run.directory / name
         return log.read_text().splitlines() if log.exists() else []
 
-    def column_sum(self, column, last_blow=None):
-        """The sum of a column over blows 1..last_blow (every blow if None)."""
-        return sum(row[column] for row in self.blows
-                   if 1 <= int(row["blow"]) <= (last_blow or self.last_blow()))
+    def column_sum(self, column):
+        """The sum of a column over the blows, blow 0 (the settling) left out."""
+        return sum(row[column] for row in self.blows if int(row["blow"]) >= 1)
 
 
 def parameter_override_text(changes):
